@@ -1,0 +1,58 @@
+#include "sim/scenario/scenario_config.h"
+
+#include <cmath>
+
+namespace dve {
+namespace {
+
+// A rate whose period is not a whole number of nanoseconds would make firing times drift
+// against offset + k * period; 1e-6 ns absorbs the rounding of 1e9 / rate in double.
+void RequireWholeNanosecondPeriod(const std::string& key, double rate_hz) {
+  const double period_ns = 1e9 / rate_hz;
+  if (std::fabs(period_ns - std::round(period_ns)) > 1e-6) {
+    throw ConfigError(key, "period 1/" + FormatValue(rate_hz) +
+                               " s is not a whole number of nanoseconds");
+  }
+}
+
+}  // namespace
+
+void ImuConfig::Validate() const {
+  RequireAtLeast("gyro_noise_density", gyro_noise_density, 0.0);
+  RequireAtLeast("gyro_bias_random_walk", gyro_bias_random_walk, 0.0);
+  RequireAtLeast("accel_noise_density", accel_noise_density, 0.0);
+  RequireAtLeast("accel_bias_random_walk", accel_bias_random_walk, 0.0);
+}
+
+void RatesConfig::Validate() const {
+  const std::pair<const char*, double> rates[] = {
+      {"physics_hz", physics_hz}, {"imu_hz", imu_hz},
+      {"camera_hz", camera_hz},   {"control_hz", control_hz}};
+  for (const auto& [key, rate] : rates) {
+    RequireInRange(key, rate, 0.01, 100000.0);
+    RequireWholeNanosecondPeriod(key, rate);
+  }
+  for (const auto& [key, rate] : rates) {
+    if (PeriodNs(rate) % physics_period_ns() != 0) {
+      throw ConfigError(key, FormatValue(rate) + " Hz is not the physics rate " +
+                                 FormatValue(physics_hz) + " Hz divided by a whole number");
+    }
+  }
+}
+
+void SensorsConfig::Validate() const { ValidateNested("imu", imu); }
+
+void Scenario::Validate() const {
+  if (name.empty()) throw ConfigError("name", "must not be empty");
+  for (const char c : name) {
+    const bool allowed = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    if (!allowed) {
+      throw ConfigError("name", "may hold only a-z, 0-9 and '_', got '" + name + "'");
+    }
+  }
+  RequireInRange("duration_s", duration_s, 1e-3, 1e6);
+  ValidateNested("rates", rates);
+  ValidateNested("sensors", sensors);
+}
+
+}  // namespace dve

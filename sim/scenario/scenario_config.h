@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "estimator/core/config.h"
+#include "sim/scenario/imu_config.h"
+#include "sim/scenario/rates_config.h"
+
+namespace dve {
+
+/// The sensors carried by the vehicle (or by hand).
+struct SensorsConfig {
+  ImuConfig imu;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("imu", imu);
+  }
+  void Validate() const;
+};
+
+/// One scenario: everything a run needs, and nothing it does not. Loaded from YAML by
+/// sim/scenario/scenario_yaml.h; every run writes the resolved scenario beside its results.
+struct Scenario {
+  std::string name = "unnamed";  ///< identifier: lower case letters, digits and '_'
+  std::string description;       ///< free text for people
+  std::uint64_t seed = 1;        ///< root seed of every random stream of the run
+  double duration_s = 30.0;      ///< simulated time [s]
+  RatesConfig rates;
+  SensorsConfig sensors;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("name", name);
+    a.Field("description", description);
+    a.Field("seed", seed);
+    a.Field("duration_s", duration_s);
+    a.Field("rates", rates);
+    a.Field("sensors", sensors);
+  }
+  void Validate() const;
+};
+
+}  // namespace dve

@@ -1,0 +1,3 @@
+dve_test(so3_test so3_test.cc LIBS dve_core dve_test_utilities LABELS unit)
+dve_test(time_test time_test.cc LIBS dve_core LABELS unit)
+dve_test(config_test config_test.cc LIBS dve_core LABELS unit)

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+/// Subcommands of `dve`. Each Add*Command registers one subcommand on `app`; when it runs, its
+/// callback stores the process exit code in `exit_code`.
+namespace dve::cli {
+
+/// Process exit codes of `dve` (README: Exit codes).
+enum ExitCode : int {
+  kExitSuccess = 0,         ///< the command did what was asked
+  kExitCriteriaFailed = 1,  ///< a run completed but failed its scenario's pass criteria
+  kExitBadInput = 2,        ///< bad usage, bad configuration or unreadable input; nothing ran
+};
+
+/// Project version, git commit, MuJoCo and OpenCV versions, one per line.
+std::string VersionText();
+
+void AddValidateCommand(CLI::App& app, int& exit_code);
+
+}  // namespace dve::cli

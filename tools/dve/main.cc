@@ -1,0 +1,35 @@
+// dve: the dve-harness command line. Exit codes: 0 success, 1 a run failed its pass criteria,
+// 2 bad usage or bad input.
+#include <exception>
+#include <iostream>
+
+#include "tools/dve/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace dve::cli;
+  CLI::App app("dve-harness: simulation-in-the-loop testing of navigation in degraded visual "
+               "environments",
+               "dve");
+  app.set_version_flag("--version", VersionText(), "Print the version of dve and its libraries");
+  app.require_subcommand(1);
+
+  int exit_code = kExitSuccess;
+  AddValidateCommand(app, exit_code);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "dve: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return exit_code;
+}
