@@ -1,42 +1,17 @@
 // End-to-end checks of the `dve` binary: exit codes and what it prints.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
-#include <fstream>
-#include <string>
+#include "tests/test_utilities/run_dve.h"
 
 namespace {
 
 using ::testing::HasSubstr;
-
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Result RunDve(const std::string& arguments) {
-  const std::string command = std::string(DVE_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  EXPECT_NE(pipe, nullptr);
-  Result result{-1, ""};
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string WriteTemporaryScenario(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using dve::testing::RunDve;
+using dve::testing::WriteTemporaryFile;
 
 TEST(DveCliTest, VersionNamesProjectGitMujocoAndOpencv) {
-  const Result r = RunDve("--version");
+  const auto r = RunDve("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_THAT(r.output, HasSubstr("dve 0."));
   EXPECT_THAT(r.output, HasSubstr("git "));
@@ -46,31 +21,31 @@ TEST(DveCliTest, VersionNamesProjectGitMujocoAndOpencv) {
 
 TEST(DveCliTest, HelpWorksOnEverySubcommand) {
   for (const char* arguments : {"--help", "validate --help"}) {
-    const Result r = RunDve(arguments);
+    const auto r = RunDve(arguments);
     EXPECT_EQ(r.exit_code, 0) << arguments;
     EXPECT_THAT(r.output, HasSubstr("Usage")) << arguments;
   }
 }
 
 TEST(DveCliTest, ValidatePrintsTheResolvedDefaultScenario) {
-  const Result r = RunDve("validate scenarios/rectangle_flight_lowlight.yaml");
+  const auto r = RunDve("validate scenarios/rectangle_flight_lowlight.yaml");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("name: \"rectangle_flight_lowlight\""));
   EXPECT_THAT(r.output, HasSubstr("gyro_noise_density: 6.11e-05"));
 }
 
 TEST(DveCliTest, ValidateRejectsAMisspeltKeyWithExitCode2) {
-  const std::string path = WriteTemporaryScenario(
+  const std::string path = WriteTemporaryFile(
       "misspelt.yaml", "name: x\nsensors:\n  imu:\n    gyro_noise_densty: 1e-4\n");
-  const Result r = RunDve("validate " + path);
+  const auto r = RunDve("validate " + path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr(path + ":4: sensors.imu.gyro_noise_densty: unknown key"));
 }
 
 TEST(DveCliTest, ValidateRejectsANegativeNoiseDensityWithExitCode2) {
-  const std::string path = WriteTemporaryScenario(
+  const std::string path = WriteTemporaryFile(
       "negative.yaml", "name: x\nsensors:\n  imu:\n    accel_noise_density: -0.5\n");
-  const Result r = RunDve("validate " + path);
+  const auto r = RunDve("validate " + path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output,
               HasSubstr(path + ":4: sensors.imu.accel_noise_density: must be >= 0, got -0.5"));

@@ -18,4 +18,15 @@ std::string VersionText();
 
 void AddValidateCommand(CLI::App& app, int& exit_code);
 
+/// The `dve bench` group, created on first use: each benchmark registers itself as
+/// `dve bench <what>` under it, so the group exists only once a benchmark does.
+inline CLI::App& BenchGroup(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({})) {
+    if (sub->get_name() == "bench") return *sub;
+  }
+  CLI::App* bench = app.add_subcommand("bench", "Speed benchmarks, each against a baseline");
+  bench->require_subcommand(1);
+  return *bench;
+}
+
 }  // namespace dve::cli
