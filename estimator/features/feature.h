@@ -1,0 +1,38 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <bitset>
+#include <cstdint>
+#include <vector>
+
+/// The front end's output and the filter's input: one selected keypoint of an RGB-D frame with
+/// its descriptor. Shared by estimator/features (which makes them) and estimator/filter (which
+/// tracks them), so neither depends on the other's internals.
+///
+/// Frames: pixel coordinates in the colour image of C [px], pixel centres at integers.
+namespace dve {
+
+/// Which score map selected a keypoint (paper, eq. 2): the visual map V_s, the depth map D_s, or
+/// both (each contributed a non-zero score at the pixel).
+enum class FeatureModality : std::uint8_t { kVisual, kDepth, kMultimodal };
+
+/// A 256-bit binary descriptor (BRAND layout: bit i compares the i-th pair of the pattern).
+using Descriptor256 = std::bitset<256>;
+
+/// Hamming distance between two descriptors, 0 to 256.
+inline int HammingDistance(const Descriptor256& a, const Descriptor256& b) {
+  return static_cast<int>((a ^ b).count());
+}
+
+struct Feature {
+  Eigen::Vector2d uv_px = Eigen::Vector2d::Zero();  ///< keypoint position [px]
+  double score = 0.0;                 ///< combined score C_s at the keypoint, in [0, s_sat]
+  FeatureModality modality = FeatureModality::kVisual;
+  double depth_m = 0.0;               ///< registered depth at the keypoint [m]; 0 = none
+  Descriptor256 descriptor;           ///< modified BRAND descriptor
+};
+
+using FeatureList = std::vector<Feature>;
+
+}  // namespace dve
