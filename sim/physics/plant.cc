@@ -188,8 +188,11 @@ void Plant::UpdateTruth(bool from_kinematic, const KinematicState& kinematic) {
 }
 
 Eigen::Isometry3d Plant::CameraPose(const std::string& camera) const {
-  const int id = model_.RequireId(mjOBJ_CAMERA, camera);
-  const mjData* d = model_.data();
+  return OpticalCameraPose(model_, model_.RequireId(mjOBJ_CAMERA, camera));
+}
+
+Eigen::Isometry3d OpticalCameraPose(const MujocoModel& model, int id) {
+  const mjData* d = model.data();
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   const Eigen::Matrix3d R_WG =
       Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->cam_xmat + 9 * id);

@@ -37,6 +37,11 @@
 /// are ignored while kinematic. Step() and StepKinematic() may be mixed.
 namespace dve {
 
+/// Pose in W of camera `camera_id`'s OpenCV optical frame C (x right, y down, z forward), from
+/// MuJoCo's camera frame G (looks along -z, y up): R_WC = R_WG * diag(1, -1, -1). The one
+/// place this rotation is written. Uses the model's last mj_forward (or mj_kinematics).
+Eigen::Isometry3d OpticalCameraPose(const MujocoModel& model, int camera_id);
+
 class Plant {
  public:
   /// Composes the MJCF files (world first, then vehicle; MujocoModel::Compose) and prepares
@@ -71,8 +76,7 @@ class Plant {
   double HoverThrustN() const;
   double MassKg() const { return mass_kg_; }
 
-  /// Pose of a camera's OpenCV optical frame C (x right, y down, z forward) in W, from the
-  /// MuJoCo camera frame G (looks along -z, y up): R_WC = R_WG * diag(1, -1, -1).
+  /// Pose of a camera's OpenCV optical frame C in W (OpticalCameraPose).
   Eigen::Isometry3d CameraPose(const std::string& camera) const;
   /// Tilts a camera of the vehicle (and its same-named site, if any) by `pitch_rad` about the
   /// body y axis from the model's mounting; positive pitches the view down. Idempotent.

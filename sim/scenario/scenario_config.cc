@@ -52,6 +52,8 @@ void Scenario::Validate() const {
   }
   RequireInRange("duration_s", duration_s, 1e-3, 1e6);
   ValidateNested("rates", rates);
+  ValidateNested("world", world);
+  ValidateNested("render", render);
   ValidateNested("sensors", sensors);
 }
 

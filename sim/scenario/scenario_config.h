@@ -6,6 +6,8 @@
 #include "estimator/core/config.h"
 #include "sim/scenario/imu_config.h"
 #include "sim/scenario/rates_config.h"
+#include "sim/scenario/render_config.h"
+#include "sim/scenario/world_config.h"
 
 namespace dve {
 
@@ -28,6 +30,8 @@ struct Scenario {
   std::uint64_t seed = 1;        ///< root seed of every random stream of the run
   double duration_s = 30.0;      ///< simulated time [s]
   RatesConfig rates;
+  WorldConfig world;
+  RenderConfig render;
   SensorsConfig sensors;
 
   template <class Archive>
@@ -37,6 +41,8 @@ struct Scenario {
     a.Field("seed", seed);
     a.Field("duration_s", duration_s);
     a.Field("rates", rates);
+    a.Field("world", world);
+    a.Field("render", render);
     a.Field("sensors", sensors);
   }
   void Validate() const;

@@ -1,0 +1,90 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "estimator/core/config.h"
+
+namespace dve {
+
+/// Scales one light of the world or vehicle model, found by its MJCF name.
+struct LightOverride {
+  std::string name;    ///< MJCF light name
+  double scale = 1.0;  ///< multiplies the light's ambient, diffuse and specular (after light_scale)
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("name", name);
+    a.Field("scale", scale);
+  }
+  void Validate() const;
+};
+
+/// The spot light beside the vehicle's camera (light "onboard_spot" of the vehicle model).
+struct OnboardLightConfig {
+  bool enabled = false;     ///< off by default: the paper's flights carry no light
+  double intensity = 1.0;   ///< diffuse intensity, 1 = white at full power [0..]
+  double cutoff_deg = 35.0; ///< half-angle of the cone [deg]
+  double exponent = 8.0;    ///< fall-off towards the cone's edge (OpenGL spot exponent)
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("enabled", enabled);
+    a.Field("intensity", intensity);
+    a.Field("cutoff_deg", cutoff_deg);
+    a.Field("exponent", exponent);
+  }
+  void Validate() const;
+};
+
+/// How much light there is. Intensities are OpenGL fixed-function light colours (grey levels,
+/// 1 = full white).
+struct LightingConfig {
+  /// Multiplies every light: the model's, the headlight, the ambient and the onboard light.
+  /// 1 = as modelled, 0 = black.
+  double light_scale = 1.0;
+  double headlight = 0.0;  ///< diffuse intensity of a light at the camera (MuJoCo headlight)
+  double ambient = 0.0;    ///< uniform ambient intensity over the whole scene
+  std::vector<LightOverride> lights;  ///< per-light scales by name
+  OnboardLightConfig onboard_light;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("light_scale", light_scale);
+    a.Field("headlight", headlight);
+    a.Field("ambient", ambient);
+    a.Field("lights", lights);
+    a.Field("onboard_light", onboard_light);
+  }
+  void Validate() const;
+};
+
+/// Where the run takes place: the MJCF world and vehicle, the start pose and the light.
+/// Relative model paths are resolved against the repository root (ResolveRepositoryPath).
+struct WorldConfig {
+  std::string model = "models/dark_room.xml";     ///< world MJCF
+  std::string vehicle = "models/hexarotor.xml";   ///< vehicle MJCF (models/README.md contract)
+  Eigen::Vector3d start_p_WB{0.0, 0.0, 1.2};      ///< start position of B in W [m]
+  double start_yaw_deg = 0.0;                     ///< start heading about W's z [deg]
+  LightingConfig lighting;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("model", model);
+    a.Field("vehicle", vehicle);
+    a.Field("start_p_WB", start_p_WB);
+    a.Field("start_yaw_deg", start_yaw_deg);
+    a.Field("lighting", lighting);
+  }
+  void Validate() const;
+};
+
+/// The repository root that relative paths in scenarios are resolved against: the environment
+/// variable DVE_REPOSITORY_ROOT when set, else the source folder this build was configured from.
+std::string RepositoryRoot();
+
+/// `path` unchanged when absolute, else RepositoryRoot()/path.
+std::string ResolveRepositoryPath(const std::string& path);
+
+}  // namespace dve
