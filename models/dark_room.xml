@@ -58,17 +58,17 @@
     <!-- Ceiling lights, one per quadrant: downward hemispheres (cutoff 90) whose quadratic
          fall-off keeps each one's light mostly in its own quadrant. -->
     <light name="light_ne" pos="1.9 1.25 2.2" dir="0 0 -1" directional="false" cutoff="90"
-           exponent="1" attenuation="1 0 0.25" diffuse="1.3 1.3 1.25" specular="0.15 0.15 0.15"
-           ambient="0.03 0.03 0.03" castshadow="true"/>
+           exponent="1" attenuation="1 0 0.15" diffuse="1.5 1.5 1.45" specular="0.15 0.15 0.15"
+           ambient="0.05 0.05 0.05" castshadow="true"/>
     <light name="light_se" pos="1.9 -1.25 2.2" dir="0 0 -1" directional="false" cutoff="90"
-           exponent="1" attenuation="1 0 0.25" diffuse="1.3 1.3 1.25" specular="0.15 0.15 0.15"
-           ambient="0.03 0.03 0.03" castshadow="false"/>
+           exponent="1" attenuation="1 0 0.15" diffuse="1.5 1.5 1.45" specular="0.15 0.15 0.15"
+           ambient="0.05 0.05 0.05" castshadow="false"/>
     <light name="light_nw" pos="-1.9 1.25 2.2" dir="0 0 -1" directional="false" cutoff="90"
-           exponent="1" attenuation="1 0 0.25" diffuse="1.3 1.3 1.25" specular="0.15 0.15 0.15"
-           ambient="0.03 0.03 0.03" castshadow="false"/>
+           exponent="1" attenuation="1 0 0.15" diffuse="1.5 1.5 1.45" specular="0.15 0.15 0.15"
+           ambient="0.05 0.05 0.05" castshadow="false"/>
     <light name="light_sw" pos="-1.9 -1.25 2.2" dir="0 0 -1" directional="false" cutoff="90"
-           exponent="1" attenuation="1 0 0.25" diffuse="1.3 1.3 1.25" specular="0.15 0.15 0.15"
-           ambient="0.03 0.03 0.03" castshadow="false"/>
+           exponent="1" attenuation="1 0 0.15" diffuse="1.5 1.5 1.45" specular="0.15 0.15 0.15"
+           ambient="0.05 0.05 0.05" castshadow="false"/>
 
     <!-- Shell: inner faces at x = +-3.8, y = +-2.5, z = 0 and 2.3. Walls and posters are planes
          (one-sided, facing into the room) because MuJoCo 2.2.2 lights per vertex and draws a

@@ -1,3 +1,6 @@
 dve_test(dve_cli_test dve_cli_test.cc LABELS unit)
 target_compile_definitions(dve_cli_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(dve_cli_test dve)
+dve_test(render_command_test render_command_test.cc LIBS opencv_core opencv_imgcodecs LABELS component)
+target_compile_definitions(render_command_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(render_command_test dve)

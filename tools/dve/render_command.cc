@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -63,6 +64,12 @@ void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
   if (!cv::imwrite(path.string(), image)) throw std::runtime_error("cannot write " + path.string());
 }
 
+double MeanGrey(const cv::Mat& bgr) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return cv::mean(grey)[0];
+}
+
 nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
   return {{"p", {X.translation().x(), X.translation().y(), X.translation().z()}},
@@ -105,7 +112,7 @@ int RunRender(const std::string& scenario_path, const std::string& out_dir, int 
                                {"t_ns", frame.t},
                                {"X_WC", PoseJson(plant.CameraPose(scenario.render.camera))},
                                {"X_WB", PoseJson(plant.Truth().X_WB())},
-                               {"mean_intensity", cv::mean(frame.color)[0]}});
+                               {"mean_grey", MeanGrey(frame.color)}});
   }
   std::ofstream(out / "frames.json") << index.dump(2) << "\n";
   std::cout << "dve render: " << frames << " frame(s) of " << k.width_px << "x" << k.height_px

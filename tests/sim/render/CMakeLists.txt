@@ -5,3 +5,5 @@ add_test(NAME egl_context_failure_test COMMAND egl_context_test
 set_tests_properties(egl_context_failure_test PROPERTIES LABELS component ENVIRONMENT
   "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/dve_no_vendor.json;DVE_EXPECT_EGL_FAILURE=1")
 dve_test(renderer_test renderer_test.cc LIBS dve_render opencv_imgproc LABELS component)
+dve_test(dark_room_test dark_room_test.cc LIBS dve_render opencv_imgproc opencv_features2d LABELS component)
+dve_test(flight_arena_test flight_arena_test.cc LIBS dve_render opencv_imgproc opencv_features2d LABELS component)

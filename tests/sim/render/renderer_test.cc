@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "sim/physics/plant.h"
@@ -12,6 +13,13 @@
 
 namespace dve {
 namespace {
+
+/// Mean grey level [0, 255] of a BGR image.
+double MeanIntensity(const cv::Mat& bgr) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return cv::mean(grey)[0];
+}
 
 // A camera at the origin looking along world +x (G: x = -y_W, y = +z_W), as the vehicle's D435.
 std::string SceneXml(const std::string& bodies, const std::string& lights = "") {
@@ -162,7 +170,7 @@ TEST(RendererTest, MeanIntensityFallsWithTheLightScale) {
     config.ambient = 0.05;
     config.headlight = 0.2;
     lighting.Apply(config);
-    const double mean = cv::mean(renderer.Render().color)[0];
+    const double mean = MeanIntensity(renderer.Render().color);
     EXPECT_LT(mean, previous) << "light scale " << scale;
     previous = mean;
   }
@@ -172,7 +180,7 @@ TEST(RendererTest, MeanIntensityFallsWithTheLightScale) {
   LightingConfig dimmed;
   dimmed.lights = {{"lamp", 0.0}};
   lighting.Apply(dimmed);
-  EXPECT_EQ(cv::mean(renderer.Render().color)[0], 0.0);
+  EXPECT_EQ(MeanIntensity(renderer.Render().color), 0.0);
   dimmed.lights = {{"lampp", 0.5}};
   try {
     lighting.Apply(dimmed);
@@ -197,10 +205,10 @@ TEST(RendererTest, OnboardSpotLightsTheDarkWithTheVehicle) {
   Renderer renderer(plant.mujoco(), RenderConfig());
   LightingConfig config;
   lighting.Apply(config);
-  EXPECT_EQ(cv::mean(renderer.Render().color)[0], 0.0);  // no light in the world: black
+  EXPECT_EQ(MeanIntensity(renderer.Render().color), 0.0);  // no light in the world: black
   config.onboard_light.enabled = true;
   lighting.Apply(config);
-  EXPECT_GT(cv::mean(renderer.Render().color)[0], 10.0);  // the spot lights the wall ahead
+  EXPECT_GT(MeanIntensity(renderer.Render().color), 10.0);  // the spot lights the wall ahead
 }
 
 }  // namespace
