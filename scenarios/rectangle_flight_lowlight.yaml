@@ -12,6 +12,11 @@ rates:
   imu_hz: 200.0
   camera_hz: 10.0
   control_hz: 100.0
+world:
+  model: models/flight_arena.xml     # lit west half, very dark east half
+  vehicle: models/hexarotor.xml
+  start_p_WB: [-2.4, -0.975, 1.2]    # south-west corner of the rectangle [m]
+  start_yaw_deg: 0.0
 sensors:
   imu:
     gyro_noise_density: 6.11e-5      # rad/s/sqrt(Hz), VN-100

@@ -2,4 +2,4 @@
 add_library(dve_render egl_context.cc renderer.cc lighting.cc depth_image.cc)
 target_include_directories(dve_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_render PUBLIC dve_core dve_physics dve_scenario_config mujoco::mujoco
-                      opencv_core PRIVATE opencv_imgproc OpenGL::EGL OpenGL::OpenGL)
+                      opencv_core opencv_imgproc PRIVATE OpenGL::EGL OpenGL::OpenGL)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace dve {
 
@@ -26,9 +28,12 @@ void ConfigureModelForRendering(mjModel* m, int camera_id, const RenderConfig& c
 }
 
 Renderer::Renderer(MujocoModel& model, const RenderConfig& config)
-    : model_(model), config_(config), egl_(std::make_unique<EglContext>()) {
-  mjModel* m = model_.model();
-  camera_id_ = model_.RequireId(mjOBJ_CAMERA, config.camera);
+    : model_(model.model()),
+      data_(model.data()),
+      config_(config),
+      egl_(std::make_unique<EglContext>()) {
+  mjModel* m = model_;
+  camera_id_ = model.RequireId(mjOBJ_CAMERA, config.camera);
   ConfigureModelForRendering(m, camera_id_, config);
   // MuJoCo's near/far are float fields times the extent: use what it will actually use.
   near_m_ = static_cast<double>(m->vis.map.znear) * m->stat.extent;
@@ -66,29 +71,28 @@ RgbdFrame Renderer::Render() {
   const int w = config_.width_px;
   const int h = config_.height_px;
   const mjrRect viewport = {0, 0, w, h};
-  mjv_updateScene(model_.model(), model_.data(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  mjv_updateScene(model_, data_, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   mjr_render(viewport, &scene_, &context_);
   mjr_readPixels(rgb_.data(), depth_.data(), viewport, &context_);
 
   RgbdFrame frame;
-  frame.t = SecondsToNs(model_.data()->time);
+  frame.t = SecondsToNs(data_->time);
   frame.intrinsics = intrinsics_;
-  frame.color.create(h, w, CV_8UC3);
+  // OpenGL rows run bottom-up, OpenCV's top-down; MuJoCo gives RGB, OpenCV wants BGR.
+  const cv::Mat rgb_bottom_up(h, w, CV_8UC3, rgb_.data());
+  cv::cvtColor(rgb_bottom_up, frame.color, cv::COLOR_RGB2BGR);
+  cv::flip(frame.color, frame.color, 0);
+  // Depth buffer value d in [0, 1] -> planar z [m]; d = 1 is the cleared far plane (no hit).
+  // In float: the conversion's rounding (6e-8 relative to 1 in 1 - d * ratio) equals the 24-bit
+  // buffer's own quantisation, 0.1 mm at 10 m.
   frame.depth.create(h, w, CV_32FC1);
-  // In double: at 10 m, 1 - d * ratio is about near / z = 0.005, and float would lose 1e-5 of it.
-  const double ratio = 1.0 - near_m_ / far_m_;
+  const float near = static_cast<float>(near_m_);
+  const float ratio = static_cast<float>(1.0 - near_m_ / far_m_);
   for (int row = 0; row < h; ++row) {
-    // OpenGL rows run bottom-up; OpenCV's top-down.
-    const unsigned char* rgb = rgb_.data() + 3 * static_cast<std::size_t>(h - 1 - row) * w;
-    const float* buffer_depth = depth_.data() + static_cast<std::size_t>(h - 1 - row) * w;
-    unsigned char* bgr = frame.color.ptr<unsigned char>(row);
+    const float* d = depth_.data() + static_cast<std::size_t>(h - 1 - row) * w;
     float* z = frame.depth.ptr<float>(row);
     for (int col = 0; col < w; ++col) {
-      bgr[3 * col + 0] = rgb[3 * col + 2];
-      bgr[3 * col + 1] = rgb[3 * col + 1];
-      bgr[3 * col + 2] = rgb[3 * col + 0];
-      const float d = buffer_depth[col];
-      z[col] = d >= 1.0f ? 0.0f : static_cast<float>(near_m_ / (1.0 - d * ratio));
+      z[col] = d[col] < 1.0f ? near / (1.0f - d[col] * ratio) : 0.0f;
     }
   }
   return frame;

@@ -29,7 +29,8 @@ namespace dve {
 
 class Renderer {
  public:
-  /// Prepares rendering of `config.camera` in `model`, which must outlive the renderer. Creates
+  /// Prepares rendering of `config.camera` in `model`, whose mjModel and mjData must outlive the
+  /// renderer (moving the MujocoModel, or the Plant that holds it, is fine). Creates
   /// (and makes current) its own EGL context. Changes the model's visual settings (buffer size,
   /// clip planes, multisampling) and the camera's fovy to match `config`; the camera pitch is
   /// the plant's business (Plant::SetCameraPitch). Throws EglError, MujocoError.
@@ -49,7 +50,8 @@ class Renderer {
   double far_m() const { return far_m_; }
 
  private:
-  MujocoModel& model_;
+  mjModel* model_;
+  mjData* data_;
   RenderConfig config_;
   std::unique_ptr<EglContext> egl_;
   int camera_id_ = -1;

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/physics/plant.h"
 #include "sim/render/depth_image.h"
@@ -177,7 +179,7 @@ int RunBenchRender(int frames, bool shadows) {
                       scenario.render);
 
   using Clock = std::chrono::steady_clock;
-  double ours_s = 0.0, bare_s = 0.0;
+  std::vector<double> ours_ms, bare_ms;
   double checksum = 0.0;  // keeps the frames observable
   for (int i = -3; i < frames; ++i) {  // three warm-up frames of each, not timed
     // Interleaved, so that drift in machine load affects both loops alike.
@@ -189,21 +191,29 @@ int RunBenchRender(int frames, bool shadows) {
     const auto t2 = Clock::now();
     checksum += frame.depth.at<float>(frame.depth.rows / 2, frame.depth.cols / 2);
     if (i < 0) continue;
-    ours_s += std::chrono::duration<double>(t1 - t0).count();
-    bare_s += std::chrono::duration<double>(t2 - t1).count();
+    ours_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    bare_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
   }
-  const double ours_ms = 1e3 * ours_s / frames;
-  const double bare_ms = 1e3 * bare_s / frames;
-  const double ratio = ours_ms / bare_ms;
+  // Medians: on a shared machine single frames stall now and then; the median ignores them.
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const double ours = median(ours_ms);
+  const double bare_median = median(bare_ms);
+  const double ratio = ours / bare_median;
   constexpr double kTargetRatio = 1.3;
   std::printf("dve bench render: dark room, %dx%d RGB + depth, shadows %s, %d frames, %s\n",
               scenario.render.width_px, scenario.render.height_px, shadows ? "on" : "off",
               frames, renderer.egl().renderer().c_str());
-  std::printf("  dve Renderer::Render            %8.2f ms/frame\n", ours_ms);
-  std::printf("  bare mjr_render+mjr_readPixels  %8.2f ms/frame\n", bare_ms);
+  std::printf("  median ms per frame (min)\n");
+  std::printf("  dve Renderer::Render            %8.2f ms (%.2f)\n", ours,
+              *std::min_element(ours_ms.begin(), ours_ms.end()));
+  std::printf("  bare mjr_render+mjr_readPixels  %8.2f ms (%.2f)\n", bare_median,
+              *std::min_element(bare_ms.begin(), bare_ms.end()));
   std::printf("  ratio                           %8.3f (target <= %.1f): %s\n", ratio,
               kTargetRatio, ratio <= kTargetRatio ? "met" : "NOT met");
-  std::printf("  (centre depth %.3f m)\n", checksum / (frames + 3));
+  std::printf("  (mean centre depth %.3f m)\n", checksum / (frames + 3));
   return ratio <= kTargetRatio ? kExitSuccess : kExitCriteriaFailed;
 }
 
@@ -236,7 +246,7 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
 
   CLI::App* bench = BenchGroup(app).add_subcommand(
       "render", "ms per 640x480 RGB + depth frame of the dark room vs the bare MuJoCo loop");
-  auto bench_frames = std::make_shared<int>(60);
+  auto bench_frames = std::make_shared<int>(100);
   auto shadows = std::make_shared<bool>(false);
   bench->add_option("--frames", *bench_frames, "Timed frames of each loop")
       ->check(CLI::Range(1, 100000));
