@@ -1,0 +1,89 @@
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "sim/eval/score.h"
+#include "tools/dve/commands.h"
+
+namespace dve::cli {
+namespace {
+
+struct ScoreArguments {
+  std::string gt_path;
+  std::string est_path;
+  std::string align = "se3";
+  std::string format = "tum";
+  std::string est_format = "tum";
+  double max_difference_s = 0.02;
+  double offset_s = 0.0;
+  std::vector<double> lengths_m;
+  std::string json_path;
+};
+
+// Writes through a temporary file and a rename, so a reader never sees half a result.
+void WriteFileAtomically(const std::string& path, const std::string& content) {
+  const std::string temporary = path + ".partial";
+  {
+    std::ofstream file(temporary, std::ios::binary);
+    file << content;
+    if (!file) throw std::runtime_error(path + ": cannot write");
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error(path + ": cannot write");
+  }
+}
+
+}  // namespace
+
+void AddScoreCommand(CLI::App& app, int& exit_code) {
+  CLI::App* command = app.add_subcommand(
+      "score", "Score an estimated trajectory against ground truth: ATE, relative error, drift");
+  auto args = std::make_shared<ScoreArguments>();
+  command->add_option("ground_truth", args->gt_path, "Ground-truth trajectory file")->required();
+  command->add_option("estimate", args->est_path, "Estimated trajectory file (TUM)")->required();
+  command->add_option("--align", args->align, "Alignment: none, se3, sim3 or posyaw")
+      ->capture_default_str();
+  command->add_option("--format", args->format, "Ground-truth file format: tum or euroc")
+      ->capture_default_str();
+  command->add_option("--est-format", args->est_format, "Estimate file format: tum or euroc")
+      ->capture_default_str();
+  command->add_option("--max-diff", args->max_difference_s,
+                      "Largest timestamp difference of a matched pair [s]")
+      ->capture_default_str();
+  command->add_option("--offset", args->offset_s, "Added to the estimate's timestamps [s]")
+      ->capture_default_str();
+  command->add_option("--lengths", args->lengths_m,
+                      "Sub-trajectory lengths for relative error [m] (default: 10-50 % of the "
+                      "ground-truth length)")
+      ->delimiter(',');
+  command->add_option("--json", args->json_path, "Also write the metrics as JSON to this file");
+  command->callback([args, &exit_code] {
+    try {
+      eval::ScoreOptions options;
+      options.alignment = eval::ParseAlignment(args->align);
+      options.max_difference_s = args->max_difference_s;
+      options.offset_s = args->offset_s;
+      options.relative_lengths_m = args->lengths_m;
+      for (const double length : options.relative_lengths_m) {
+        if (!(length > 0.0)) throw std::invalid_argument("--lengths: every length must be > 0");
+      }
+      const eval::Trajectory gt =
+          eval::ReadTrajectory(args->gt_path, eval::ParseTrajectoryFormat(args->format));
+      const eval::Trajectory est =
+          eval::ReadTrajectory(args->est_path, eval::ParseTrajectoryFormat(args->est_format));
+      const eval::Score score = eval::ScoreTrajectories(gt, est, options);
+      std::cout << eval::FormatScore(score);
+      if (!args->json_path.empty()) WriteFileAtomically(args->json_path, eval::ScoreToJson(score));
+      exit_code = kExitSuccess;
+    } catch (const std::exception& e) {
+      std::cerr << "dve score: " << e.what() << "\n";
+      exit_code = kExitBadInput;
+    }
+  });
+}
+
+}  // namespace dve::cli
