@@ -31,6 +31,21 @@ TEST(DveScoreTest, WritesJsonWhenAsked) {
   EXPECT_THAT(text.str(), HasSubstr("\"length_m\": 2.0"));
 }
 
+bool IsPng(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  char signature[8] = {};
+  file.read(signature, 8);
+  return file && std::string(signature + 1, 3) == "PNG";
+}
+
+TEST(DveScoreTest, DrawsTheTopViewAndAxisErrorFigures) {
+  const std::string folder = ::testing::TempDir();
+  const auto r = RunDve("score " + kGt + " " + kEst + " --max-diff 0.01 --plots " + folder);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(IsPng(folder + "/top_view.png"));
+  EXPECT_TRUE(IsPng(folder + "/axis_error.png"));
+}
+
 TEST(DveScoreTest, BadInputExitsWith2AndSaysWhy) {
   auto r = RunDve("score missing.txt " + kEst);
   EXPECT_EQ(r.exit_code, 2);

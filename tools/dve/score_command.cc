@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/eval/figures.h"
 #include "sim/eval/score.h"
 #include "tools/dve/commands.h"
 
@@ -21,6 +22,7 @@ struct ScoreArguments {
   double offset_s = 0.0;
   std::vector<double> lengths_m;
   std::string json_path;
+  std::string plots_dir;
 };
 
 // Writes through a temporary file and a rename, so a reader never sees half a result.
@@ -61,6 +63,8 @@ void AddScoreCommand(CLI::App& app, int& exit_code) {
                       "ground-truth length)")
       ->delimiter(',');
   command->add_option("--json", args->json_path, "Also write the metrics as JSON to this file");
+  command->add_option("--plots", args->plots_dir,
+                      "Also draw top_view.png and axis_error.png into this existing folder");
   command->callback([args, &exit_code] {
     try {
       eval::ScoreOptions options;
@@ -78,6 +82,12 @@ void AddScoreCommand(CLI::App& app, int& exit_code) {
       const eval::Score score = eval::ScoreTrajectories(gt, est, options);
       std::cout << eval::FormatScore(score);
       if (!args->json_path.empty()) WriteFileAtomically(args->json_path, eval::ScoreToJson(score));
+      if (!args->plots_dir.empty()) {
+        const eval::MatchedTrajectories matched = eval::Match(
+            gt, est, eval::Associate(gt, est, options.max_difference_s, options.offset_s));
+        eval::DrawTopView(matched, score.ate.transform, args->plots_dir + "/top_view.png");
+        eval::DrawAxisErrors(score.ate, args->plots_dir + "/axis_error.png");
+      }
       exit_code = kExitSuccess;
     } catch (const std::exception& e) {
       std::cerr << "dve score: " << e.what() << "\n";

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+/// Line and point charts rendered to PNG by gnuplot (Debian package gnuplot-nox), for run
+/// figures and reports. The data travel inside the script, so nothing is left beside the PNG.
+namespace dve::eval {
+
+struct PlotSeries {
+  std::string title;
+  std::vector<double> x;
+  std::vector<double> y;
+  std::string style = "lines";  ///< a gnuplot "with" clause: lines, points, linespoints, ...
+};
+
+struct PlotPanel {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  std::vector<PlotSeries> series;
+  bool equal_axes = false;  ///< same scale on x and y (top views)
+};
+
+/// Renders panels stacked top to bottom into one PNG of width_px x (height_px per panel).
+/// Writes through a temporary file, so a failed run leaves no PNG. Throws std::runtime_error
+/// when gnuplot is missing or fails (with its message), or a series' x and y differ in length.
+void RenderPng(const std::vector<PlotPanel>& panels, const std::string& png_path,
+               int width_px = 900, int panel_height_px = 600);
+
+}  // namespace dve::eval
