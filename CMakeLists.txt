@@ -29,7 +29,6 @@ find_package(nlohmann_json 3 REQUIRED)
 
 include(cmake/dve_testing.cmake)
 include(cmake/dve_dependency_rules.cmake)
-include(cmake/dve_version.cmake)
 enable_testing()
 
 # One library per folder; a folder joins the build once it holds real code (its own

@@ -1,6 +1,12 @@
 # The `dve` command line. Each subcommand lives in its own file under dve/ and registers itself
 # in main.cc.
-configure_file(dve/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/dve/build_info.h @ONLY)
+# The git commit is read at every build (not only at configure time), so --version stays true.
+set(DVE_BUILD_INFO_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/dve/build_info.h)
+add_custom_target(dve_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${DVE_BUILD_INFO_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
+  BYPRODUCTS ${DVE_BUILD_INFO_HEADER}
+  COMMENT "Stamping the git commit")
 
 add_executable(dve
   dve/main.cc
@@ -10,4 +16,5 @@ add_executable(dve
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dve PRIVATE dve_scenario dve_eval CLI11::CLI11 mujoco::mujoco opencv_core)
 # Tests call the binary by its path; keep it at a predictable place in the build tree.
+add_dependencies(dve dve_build_info)
 set_target_properties(dve PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
