@@ -44,6 +44,9 @@ TEST(DveScoreTest, DrawsTheTopViewAndAxisErrorFigures) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(IsPng(folder + "/top_view.png"));
   EXPECT_TRUE(IsPng(folder + "/axis_error.png"));
+  std::stringstream html;
+  html << std::ifstream(folder + "/report.html").rdbuf();
+  EXPECT_THAT(html.str(), HasSubstr("<td>ATE RMSE [m]</td><td>0.008119</td>"));
 }
 
 TEST(DveScoreTest, BadInputExitsWith2AndSaysWhy) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/eval/figures.h"
+#include "sim/eval/html_report.h"
 #include "sim/eval/score.h"
 #include "tools/dve/commands.h"
 
@@ -39,6 +40,35 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   }
 }
 
+std::string Fixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+eval::HtmlReport ScoreReport(const eval::Score& score, const ScoreArguments& args) {
+  eval::HtmlReport report;
+  report.title = "Trajectory score";
+  report.facts = {"ground truth: " + args.gt_path, "estimate: " + args.est_path,
+                  std::string("alignment: ") + eval::AlignmentName(score.options.alignment) +
+                      ", " + std::to_string(score.pairs) + " matched pairs"};
+  const eval::ErrorStatistics& ate = score.ate.translation_m;
+  report.metrics = {{"ATE RMSE [m]", Fixed(ate.rmse, 6), "", true},
+                    {"ATE mean / median / max [m]",
+                     Fixed(ate.mean, 6) + " / " + Fixed(ate.median, 6) + " / " + Fixed(ate.max, 6),
+                     "", true},
+                    {"ATE rotation RMSE [deg]", Fixed(score.ate.rotation_deg.rmse, 4), "", true},
+                    {"final drift [% of distance]", Fixed(score.drift.final_error_percent, 3),
+                     "", true}};
+  for (const eval::RelativeError& r : score.relative) {
+    report.metrics.push_back({"relative error over " + Fixed(r.length_m, 2) + " m, mean [%]",
+                              Fixed(r.translation_percent.mean, 3), "", true});
+  }
+  report.figures = {{"top_view.png", "Top view of ground truth and aligned estimate"},
+                    {"axis_error.png", "Position error per axis over time"}};
+  return report;
+}
+
 }  // namespace
 
 void AddScoreCommand(CLI::App& app, int& exit_code) {
@@ -64,7 +94,8 @@ void AddScoreCommand(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   command->add_option("--json", args->json_path, "Also write the metrics as JSON to this file");
   command->add_option("--plots", args->plots_dir,
-                      "Also draw top_view.png and axis_error.png into this existing folder");
+                      "Also draw top_view.png and axis_error.png, and write report.html showing "
+                      "them with the metrics, into this existing folder");
   command->callback([args, &exit_code] {
     try {
       eval::ScoreOptions options;
@@ -87,6 +118,8 @@ void AddScoreCommand(CLI::App& app, int& exit_code) {
             gt, est, eval::Associate(gt, est, options.max_difference_s, options.offset_s));
         eval::DrawTopView(matched, score.ate.transform, args->plots_dir + "/top_view.png");
         eval::DrawAxisErrors(score.ate, args->plots_dir + "/axis_error.png");
+        WriteFileAtomically(args->plots_dir + "/report.html",
+                            eval::RenderHtmlReport(ScoreReport(score, *args)));
       }
       exit_code = kExitSuccess;
     } catch (const std::exception& e) {
