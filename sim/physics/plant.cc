@@ -118,7 +118,10 @@ void Plant::Step() {
   mjModel* m = model_.model();
   mjData* d = model_.data();
   // The last mj_forward (end of the previous tick, or Reset) computed the accelerations under
-  // this tick's rotor thrusts; integrate them, then evaluate the new state.
+  // this tick's rotor thrusts; integrate them, then evaluate the new state. As in mj_step, a
+  // non-finite state makes MuJoCo warn (to the log) and reset the data.
+  mj_checkPos(m, d);
+  mj_checkVel(m, d);
   if (m->opt.integrator == mjINT_RK4) {
     mj_RungeKutta(m, d, 4);
   } else {
@@ -129,6 +132,8 @@ void Plant::Step() {
   rotors_.Advance(ToSeconds(period_ns_));
   for (int i = 0; i < RotorCount(); ++i) d->ctrl[rotor_actuators_[i]] = rotors_.thrust_N()[i];
   mj_forward(m, d);
+  mj_checkAcc(m, d);
+  SetTime();  // a reset by mj_checkAcc would have zeroed it
   UpdateTruth(false, {});
 }
 

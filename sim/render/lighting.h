@@ -22,7 +22,8 @@ class LightingControl {
 
   /// Sets every light from the nominal values: colour = nominal * light_scale * override;
   /// the headlight gets `headlight` as diffuse and `ambient` as ambient (both times
-  /// light_scale); the onboard light follows onboard_light. Throws ConfigError (key relative to
+  /// light_scale; the headlight stays on even at zero intensity, because MuJoCo draws a scene
+  /// with no light unlit); the onboard light follows onboard_light. Throws ConfigError (key relative to
   /// the lighting section) for an override naming no light of the model, or an onboard light
   /// enabled on a vehicle that has none.
   void Apply(const LightingConfig& config);

@@ -61,8 +61,12 @@ Renderer::Renderer(MujocoModel& model, const RenderConfig& config)
 }
 
 Renderer::~Renderer() {
-  egl_->MakeCurrent();
-  mjr_freeContext(&context_);
+  try {
+    egl_->MakeCurrent();  // MuJoCo frees its GL objects in the current context
+    mjr_freeContext(&context_);
+  } catch (const EglError&) {
+    // The context is gone; its GL objects went with it.
+  }
   mjv_freeScene(&scene_);
 }
 
