@@ -75,6 +75,9 @@ RgbdFrame Renderer::Render() {
   const int w = config_.width_px;
   const int h = config_.height_px;
   const mjrRect viewport = {0, 0, w, h};
+  // Bind our framebuffer each frame: another MuJoCo context on the same GL context (a second
+  // renderer, the benchmark's bare loop) leaves its own bound.
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   mjv_updateScene(model_, data_, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   mjr_render(viewport, &scene_, &context_);
   mjr_readPixels(rgb_.data(), depth_.data(), viewport, &context_);

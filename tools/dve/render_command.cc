@@ -149,6 +149,7 @@ class BareRenderLoop {
   }
   void RenderOnce() {
     const mjrRect viewport = {0, 0, width_, height_};
+    mjr_setBuffer(mjFB_OFFSCREEN, &context_);  // as Renderer::Render: the two share a GL context
     mjv_updateScene(model_.model(), model_.data(), &option_, nullptr, &camera_, mjCAT_ALL,
                     &scene_);
     mjr_render(viewport, &scene_, &context_);
