@@ -53,6 +53,10 @@ void Scenario::Validate() const {
   RequireInRange("duration_s", duration_s, 1e-3, 1e6);
   ValidateNested("rates", rates);
   ValidateNested("sensors", sensors);
+  ValidateNested("vehicle", vehicle);
+  ValidateNested("initial_state", initial_state);
+  ValidateNested("control", control);
+  ValidateNested("reference", reference);
 }
 
 }  // namespace dve

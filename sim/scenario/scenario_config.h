@@ -4,8 +4,11 @@
 #include <string>
 
 #include "estimator/core/config.h"
+#include "sim/scenario/control_config.h"
 #include "sim/scenario/imu_config.h"
 #include "sim/scenario/rates_config.h"
+#include "sim/scenario/reference_config.h"
+#include "sim/scenario/vehicle_config.h"
 
 namespace dve {
 
@@ -29,6 +32,10 @@ struct Scenario {
   double duration_s = 30.0;      ///< simulated time [s]
   RatesConfig rates;
   SensorsConfig sensors;
+  VehicleConfig vehicle;
+  InitialStateConfig initial_state;
+  ControlConfig control;
+  ReferenceConfig reference;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -38,6 +45,10 @@ struct Scenario {
     a.Field("duration_s", duration_s);
     a.Field("rates", rates);
     a.Field("sensors", sensors);
+    a.Field("vehicle", vehicle);
+    a.Field("initial_state", initial_state);
+    a.Field("control", control);
+    a.Field("reference", reference);
   }
   void Validate() const;
 };
