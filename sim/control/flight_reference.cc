@@ -207,9 +207,9 @@ FlightReferencePoint FlightReference::At(double t_s) const {
 }
 
 FlightReference MakeFlightReference(const ReferenceConfig& reference,
-                                    const InitialStateConfig& initial_state) {
+                                    const Eigen::Vector3d& start_p_WB) {
   FlightReference out;
-  const Eigen::Vector3d from = initial_state.position;
+  const Eigen::Vector3d& from = start_p_WB;
   auto take_off_to = [&](const Eigen::Vector3d& first, double yaw) {
     out.Append(MakeMinimumJerkMove(from, first, reference.takeoff_speed_m_s, yaw));
     out.Append(MakeHold(first, reference.settle_s, yaw));

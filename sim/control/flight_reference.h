@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "sim/scenario/reference_config.h"
-#include "sim/scenario/vehicle_config.h"
 
 namespace dve {
 
@@ -55,9 +54,9 @@ class FlightReference {
 };
 
 /// The flown reference a scenario asks for (kind hover, rectangle or waypoints): take-off from
-/// the initial state to the first point, settle there, fly the pattern, hold the last point.
-/// Throws ConfigError for kind "handheld" (that is HandheldPath's).
+/// the start position p_WB [m] to the first point, settle there, fly the pattern, hold the last
+/// point. Throws ConfigError for kind "handheld" (that is HandheldPath's).
 FlightReference MakeFlightReference(const ReferenceConfig& reference,
-                                    const InitialStateConfig& initial_state);
+                                    const Eigen::Vector3d& start_p_WB);
 
 }  // namespace dve

@@ -73,6 +73,7 @@ Eigen::VectorXd Repeat(const MpcInput& u, int n) {
 LinearMpc::LinearMpc(const MpcConfig& config)
     : horizon_(config.horizon_steps),
       model_(BuildMpcModel(config)),
+      unconstrained_first_(config.unconstrained_first),
       qp_(Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1),
           Eigen::VectorXd::Ones(1)) {
   const int n = horizon_;
@@ -94,36 +95,44 @@ LinearMpc::LinearMpc(const MpcConfig& config)
                   .ldlt()
                   .solve(model_.b.transpose() * p * model_.a);
 
-  phi_ = Eigen::MatrixXd::Zero(nx * n, nx);
-  gamma_ = Eigen::MatrixXd::Zero(nx * n, nu * n);
-  lambda_ = Eigen::MatrixXd::Zero(nx * n, 3);
+  Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(nx * n, nx);
+  Eigen::MatrixXd gamma = Eigen::MatrixXd::Zero(nx * n, nu * n);
+  Eigen::MatrixXd lambda = Eigen::MatrixXd::Zero(nx * n, 3);
   Eigen::Matrix<double, kMpcStates, kMpcStates> a_power = model_.a;  // A^(k+1)
   Eigen::Matrix<double, kMpcStates, 3> bd_sum = model_.bd;          // sum_{i<=k} A^i Bd
   for (int k = 0; k < n; ++k) {
-    phi_.block(nx * k, 0, nx, nx) = a_power;
-    lambda_.block(nx * k, 0, nx, 3) = bd_sum;
+    phi.block(nx * k, 0, nx, nx) = a_power;
+    lambda.block(nx * k, 0, nx, 3) = bd_sum;
     // x_{k+1} depends on u_j through A^(k-j) B; row block k is row block k-1 times A, plus B.
     if (k > 0) {
-      gamma_.block(nx * k, 0, nx, nu * k) = model_.a * gamma_.block(nx * (k - 1), 0, nx, nu * k);
+      gamma.block(nx * k, 0, nx, nu * k) = model_.a * gamma.block(nx * (k - 1), 0, nx, nu * k);
     }
-    gamma_.block(nx * k, nu * k, nx, nu) = model_.b;
+    gamma.block(nx * k, nu * k, nx, nu) = model_.b;
     bd_sum = model_.a * bd_sum + model_.bd;
     a_power = model_.a * a_power;
   }
 
-  q_bar_ = Eigen::MatrixXd::Zero(nx * n, nx * n);
-  for (int k = 0; k < n; ++k) q_bar_.block(nx * k, nx * k, nx, nx) = (k + 1 < n) ? q : p;
-  r_bar_ = Eigen::MatrixXd::Zero(nu * n, nu * n);
-  rd_bar_ = Eigen::MatrixXd::Zero(nu * n, nu * n);
-  difference_ = Eigen::MatrixXd::Identity(nu * n, nu * n);
+  Eigen::MatrixXd q_bar = Eigen::MatrixXd::Zero(nx * n, nx * n);  // blkdiag(Q, ..., Q, P)
+  for (int k = 0; k < n; ++k) q_bar.block(nx * k, nx * k, nx, nx) = (k + 1 < n) ? q : p;
+  Eigen::MatrixXd r_bar = Eigen::MatrixXd::Zero(nu * n, nu * n);   // blkdiag(R, ...)
+  Eigen::MatrixXd rd_bar = Eigen::MatrixXd::Zero(nu * n, nu * n);  // blkdiag(Rdelta, ...)
+  // D U - E u_prev = [u_0 - u_prev; u_1 - u_0; ...].
+  Eigen::MatrixXd difference = Eigen::MatrixXd::Identity(nu * n, nu * n);
   for (int k = 0; k < n; ++k) {
-    r_bar_.block(nu * k, nu * k, nu, nu) = r;
-    rd_bar_.block(nu * k, nu * k, nu, nu) = r_delta;
-    if (k > 0) difference_.block(nu * k, nu * (k - 1), nu, nu) = -Eigen::MatrixXd::Identity(nu, nu);
+    r_bar.block(nu * k, nu * k, nu, nu) = r;
+    rd_bar.block(nu * k, nu * k, nu, nu) = r_delta;
+    if (k > 0) difference.block(nu * k, nu * (k - 1), nu, nu) = -Eigen::MatrixXd::Identity(nu, nu);
   }
 
-  hessian_ = 2.0 * (gamma_.transpose() * q_bar_ * gamma_ + r_bar_ +
-                    difference_.transpose() * rd_bar_ * difference_);
+  // J = |X - X_ref|^2_Qbar + |U - U_ref|^2_Rbar + |D U - E u_prev|^2_Rdbar = 0.5 U'HU + g'U + c.
+  hessian_ = 2.0 * (gamma.transpose() * q_bar * gamma + r_bar +
+                    difference.transpose() * rd_bar * difference);
+  const Eigen::MatrixXd gq = 2.0 * gamma.transpose() * q_bar;
+  gradient_x0_ = gq * phi;
+  gradient_d_ = gq * lambda;
+  gradient_x_ref_ = -gq;
+  gradient_u_ref_ = -2.0 * r_bar;
+  gradient_u_prev_ = -2.0 * (difference.transpose() * rd_bar).leftCols(nu);
   hessian_ = 0.5 * (hessian_ + hessian_.transpose()).eval();
   hessian_llt_.compute(hessian_);
   DVE_DEMAND(hessian_llt_.info() == Eigen::Success);  // R > 0 is validated, so H > 0
@@ -144,11 +153,8 @@ Eigen::VectorXd LinearMpc::Gradient(const MpcProblem& problem) const {
     x_ref.segment<kMpcStates>(kMpcStates * k) = problem.x_ref[k];
     u_ref.segment<kMpcInputs>(kMpcInputs * k) = problem.u_ref[k];
   }
-  Eigen::VectorXd previous = Eigen::VectorXd::Zero(kMpcInputs * n);
-  previous.head<kMpcInputs>() = problem.u_previous;
-  const Eigen::VectorXd free_response = phi_ * problem.x0 + lambda_ * problem.disturbance - x_ref;
-  return 2.0 * (gamma_.transpose() * (q_bar_ * free_response) - r_bar_ * u_ref -
-                difference_.transpose() * (rd_bar_ * previous));
+  return gradient_x0_ * problem.x0 + gradient_d_ * problem.disturbance +
+         gradient_x_ref_ * x_ref + gradient_u_ref_ * u_ref + gradient_u_prev_ * problem.u_previous;
 }
 
 Eigen::VectorXd LinearMpc::SolveUnconstrained(const MpcProblem& problem) const {
@@ -162,8 +168,21 @@ MpcSolution LinearMpc::Solve(const MpcProblem& problem) {
   start.head(nu * (n - 1)) = last_plan_.tail(nu * (n - 1));
   start.tail(nu) = last_plan_.tail(nu);
 
-  const BoxQpResult qp = qp_.Solve(Gradient(problem), start);
+  const Eigen::VectorXd gradient = Gradient(problem);
   MpcSolution solution;
+  if (unconstrained_first_) {
+    Eigen::VectorXd u = -hessian_llt_.solve(gradient);
+    if (u.allFinite() && (u.array() >= qp_.lower().array()).all() &&
+        (u.array() <= qp_.upper().array()).all()) {
+      solution.closed_form = true;
+      solution.plan = std::move(u);
+      solution.u0 = solution.plan.head<kMpcInputs>();
+      last_plan_ = solution.plan;
+      return solution;
+    }
+    if (u.allFinite()) start = u;  // BoxQp clamps it into the box
+  }
+  const BoxQpResult qp = qp_.Solve(gradient, start);
   solution.qp_termination_type = qp.termination_type;
   solution.qp_iterations = qp.iterations;
   if (qp.success && qp.x.allFinite()) {

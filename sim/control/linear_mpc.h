@@ -50,6 +50,9 @@ struct MpcSolution {
   MpcInput u0 = MpcInput::Zero();  ///< first input of the plan, within the bounds
   Eigen::VectorXd plan;            ///< all N inputs, stacked
   bool used_fallback = false;      ///< the QP failed and the LQR law gave u0
+  /// The closed-form minimiser satisfied every bound, so it is the QP's solution and ALGLIB
+  /// was not called (MpcConfig::unconstrained_first).
+  bool closed_form = false;
   int qp_termination_type = 0;     ///< ALGLIB's completion code
   int qp_iterations = 0;
 };
@@ -57,8 +60,11 @@ struct MpcSolution {
 /// Linear MPC of Kamel et al. (mav_control_rw): cost sum_{k=1}^{N-1} |x_k - x_ref,k|_Q^2 +
 /// |x_N - x_ref,N|_P^2 + sum_{k=0}^{N-1} |u_k - u_ref,k|_R^2 + |u_k - u_{k-1}|_Rdelta^2, with
 /// P from the discrete Riccati equation and box bounds on every u_k, condensed to a QP in the N
-/// stacked inputs and solved by BoxQp. When the QP fails, the LQR law
-/// u0 = u_ref,0 + K (x_ref,1 - x0) (clamped) stands in, and the solution says so.
+/// stacked inputs and solved by BoxQp (ALGLIB QuickQP). With unconstrained_first, the
+/// closed-form minimiser -H^-1 g is tried first: when it satisfies every bound it is the QP's
+/// unique solution (H > 0 and no constraint active), and ALGLIB is called only otherwise. When
+/// the QP fails, the LQR law u0 = u_ref,0 + K (x_ref,1 - x0) (clamped) stands in, and the
+/// solution says so.
 class LinearMpc {
  public:
   explicit LinearMpc(const MpcConfig& config);
@@ -83,12 +89,10 @@ class LinearMpc {
   MpcModel model_;
   MpcInput u_min_, u_max_;
   Eigen::Matrix<double, kMpcInputs, kMpcStates> lqr_gain_;
-  // Prediction X = phi x0 + gamma U + lambda d, X = [x_1; ...; x_N].
-  Eigen::MatrixXd phi_, gamma_, lambda_;
-  Eigen::MatrixXd q_bar_;         // blkdiag(Q, ..., Q, P)
-  Eigen::MatrixXd r_bar_;         // blkdiag(R, ..., R)
-  Eigen::MatrixXd rd_bar_;        // blkdiag(Rdelta, ...)
-  Eigen::MatrixXd difference_;    // D U - E u_prev = [u_0 - u_prev; u_1 - u_0; ...]
+  bool unconstrained_first_;
+  // The gradient is linear in the problem data: g = gx0 x0 + gd d + gxref X_ref + guref U_ref
+  // + guprev u_prev, from the prediction X = phi x0 + gamma U + lambda d (X = [x_1; ...; x_N]).
+  Eigen::MatrixXd gradient_x0_, gradient_d_, gradient_x_ref_, gradient_u_ref_, gradient_u_prev_;
   Eigen::MatrixXd hessian_;
   Eigen::LLT<Eigen::MatrixXd> hessian_llt_;
   BoxQp qp_;

@@ -79,6 +79,8 @@ AttitudeCommand PositionController::Update(double t_s, const StateEstimate& x,
   const MpcSolution solution = mpc_.Solve(problem);
   if (solution.used_fallback) {
     ++report_.lqr_fallbacks;
+  } else if (solution.closed_form) {
+    ++report_.closed_form_solves;
   } else {
     ++report_.qp_solves;
   }

@@ -14,7 +14,8 @@ namespace dve {
 /// Counts over a run, for the report.
 struct PositionControllerReport {
   long updates = 0;              ///< controller ticks
-  long qp_solves = 0;            ///< QP solves that succeeded
+  long closed_form_solves = 0;   ///< ticks whose unconstrained minimiser met every bound
+  long qp_solves = 0;            ///< ALGLIB QP solves that succeeded
   long lqr_fallbacks = 0;        ///< ticks on which the QP failed and the LQR law was used
   long bound_active_updates = 0; ///< ticks whose plan touched an input bound
   int max_qp_iterations = 0;     ///< most inner iterations of one QP solve

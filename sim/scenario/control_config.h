@@ -60,6 +60,9 @@ struct MpcConfig {
   int horizon_steps = 20;                ///< prediction steps N
   double prediction_step_s = 0.1;        ///< prediction step Ts [s]
   int riccati_iterations = 1000;         ///< iterations of the DARE for the terminal cost
+  /// Try the closed-form minimiser first and call ALGLIB only when it violates a bound (the
+  /// same solution either way, since the QP is strictly convex); false: ALGLIB every tick.
+  bool unconstrained_first = true;
   bool enable_offset_free = true;        ///< feed the disturbance observer's estimate
   bool enable_integrator = true;         ///< integral action on the position error
   double integrator_gain_xy = 0.2;       ///< Ki on x, y [1/s^2]
@@ -91,6 +94,7 @@ struct MpcConfig {
     a.Field("horizon_steps", horizon_steps);
     a.Field("prediction_step_s", prediction_step_s);
     a.Field("riccati_iterations", riccati_iterations);
+    a.Field("unconstrained_first", unconstrained_first);
     a.Field("enable_offset_free", enable_offset_free);
     a.Field("enable_integrator", enable_integrator);
     a.Field("integrator_gain_xy", integrator_gain_xy);

@@ -57,6 +57,7 @@ void Scenario::Validate() const {
   ValidateNested("initial_state", initial_state);
   ValidateNested("control", control);
   ValidateNested("reference", reference);
+  ValidateNested("pass_criteria", pass_criteria);
 }
 
 }  // namespace dve

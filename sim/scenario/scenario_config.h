@@ -6,6 +6,7 @@
 #include "estimator/core/config.h"
 #include "sim/scenario/control_config.h"
 #include "sim/scenario/imu_config.h"
+#include "sim/scenario/pass_criteria_config.h"
 #include "sim/scenario/rates_config.h"
 #include "sim/scenario/reference_config.h"
 #include "sim/scenario/vehicle_config.h"
@@ -36,6 +37,7 @@ struct Scenario {
   InitialStateConfig initial_state;
   ControlConfig control;
   ReferenceConfig reference;
+  PassCriteriaConfig pass_criteria;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -49,6 +51,7 @@ struct Scenario {
     a.Field("initial_state", initial_state);
     a.Field("control", control);
     a.Field("reference", reference);
+    a.Field("pass_criteria", pass_criteria);
   }
   void Validate() const;
 };

@@ -5,7 +5,6 @@ namespace dve {
 void InitialStateConfig::Validate() const {
   for (int i = 0; i < 3; ++i) {
     RequireFinite("position[" + std::to_string(i) + "]", position[i]);
-    RequireFinite("velocity[" + std::to_string(i) + "]", velocity[i]);
   }
   RequireFinite("yaw_deg", yaw_deg);
 }

@@ -7,28 +7,29 @@
 
 namespace dve {
 
-/// The simulated body: which MJCF model, and where it starts.
+/// Where the vehicle starts: at rest, level, rotors at hover thrust.
 struct InitialStateConfig {
   Eigen::Vector3d position = Eigen::Vector3d(0.0, 0.0, 1.0);  ///< p_WB at t = 0 [m]
   double yaw_deg = 0.0;                                       ///< heading at t = 0 [deg]
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();         ///< v_WB_W at t = 0 [m/s]
 
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("position", position);
     a.Field("yaw_deg", yaw_deg);
-    a.Field("velocity", velocity);
   }
   void Validate() const;
 };
 
-/// The vehicle model, by its MJCF file (path relative to the working directory).
+/// The vehicle and the world it flies in, by MJCF file (paths relative to the working
+/// directory, the repository root for `dve run`).
 struct VehicleConfig {
-  std::string model = "models/hexarotor.xml";
+  std::string model = "models/hexarotor.xml";  ///< vehicle MJCF (models/README.md contract)
+  std::string world;                           ///< world MJCF; empty: empty space, no floor
 
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("model", model);
+    a.Field("world", world);
   }
   void Validate() const;
 };

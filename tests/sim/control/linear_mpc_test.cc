@@ -9,6 +9,13 @@
 namespace dve {
 namespace {
 
+// ALGLIB on every solve, so the tests below exercise the QP solver itself.
+MpcConfig AlglibEveryTick() {
+  MpcConfig config;
+  config.unconstrained_first = false;
+  return config;
+}
+
 // Hover at `target` as the MPC problem: every steady state is the target at rest.
 MpcProblem HoverProblem(const LinearMpc& mpc, const MpcState& x0, const Eigen::Vector3d& target) {
   MpcProblem p;
@@ -60,7 +67,7 @@ TEST(LinearMpcTest, TerminalCostSolvesTheDiscreteRiccatiEquation) {
 }
 
 TEST(LinearMpcTest, QpEqualsTheUnconstrainedSolutionWhenNoBoundIsActive) {
-  LinearMpc mpc{MpcConfig{}};
+  LinearMpc mpc{AlglibEveryTick()};
   MpcState x0 = MpcState::Zero();
   x0.head<3>() = Eigen::Vector3d(0.05, -0.03, 0.98);
   MpcProblem problem = HoverProblem(mpc, x0, Eigen::Vector3d(0, 0, 1));
@@ -72,12 +79,32 @@ TEST(LinearMpcTest, QpEqualsTheUnconstrainedSolutionWhenNoBoundIsActive) {
   ASSERT_GT((upper - unconstrained).minCoeff(), 1e-3);
   const MpcSolution solution = mpc.Solve(problem);
   EXPECT_FALSE(solution.used_fallback);
+  EXPECT_FALSE(solution.closed_form);
   // The requirement: equal to 1e-6.
   EXPECT_LT((solution.plan - unconstrained).cwiseAbs().maxCoeff(), 1e-6);
 }
 
-TEST(LinearMpcTest, QpRespectsEveryBoundWhenOneIsActive) {
+TEST(LinearMpcTest, ClosedFormIsUsedExactlyWhenItSatisfiesTheBounds) {
   LinearMpc mpc{MpcConfig{}};
+  MpcState near = MpcState::Zero();
+  near.head<3>() = Eigen::Vector3d(0.05, -0.03, 0.98);
+  const MpcProblem easy = HoverProblem(mpc, near, Eigen::Vector3d(0, 0, 1));
+  const MpcSolution easy_solution = mpc.Solve(easy);
+  EXPECT_TRUE(easy_solution.closed_form);
+  // Same minimiser as the unconstrained solve, up to the round-off of one Cholesky solve.
+  EXPECT_LT((easy_solution.plan - mpc.SolveUnconstrained(easy)).cwiseAbs().maxCoeff(), 1e-12);
+
+  MpcState far = MpcState::Zero();
+  far.head<3>() = Eigen::Vector3d(-4.0, 3.0, -2.0);
+  const MpcSolution hard_solution = mpc.Solve(HoverProblem(mpc, far, Eigen::Vector3d(0, 0, 1)));
+  EXPECT_FALSE(hard_solution.closed_form);
+  EXPECT_FALSE(hard_solution.used_fallback);
+  EXPECT_TRUE((hard_solution.plan.array() <=
+               mpc.u_max().replicate(mpc.horizon(), 1).array()).all());
+}
+
+TEST(LinearMpcTest, QpRespectsEveryBoundWhenOneIsActive) {
+  LinearMpc mpc{AlglibEveryTick()};
   MpcState x0 = MpcState::Zero();
   x0.head<3>() = Eigen::Vector3d(-4.0, 3.0, -2.0);  // far from the target: tilt and thrust bind
   const MpcProblem problem = HoverProblem(mpc, x0, Eigen::Vector3d(0, 0, 1));
@@ -109,7 +136,7 @@ TEST(LinearMpcTest, QpRespectsEveryBoundWhenOneIsActive) {
 }
 
 TEST(LinearMpcTest, FallsBackToLqrWhenTheQpFails) {
-  LinearMpc mpc{MpcConfig{}};
+  LinearMpc mpc{AlglibEveryTick()};
   MpcState x0 = MpcState::Zero();
   x0[0] = std::nan("");  // a diverged state estimate
   const MpcSolution solution = mpc.Solve(HoverProblem(mpc, x0, Eigen::Vector3d(0, 0, 1)));
@@ -120,7 +147,7 @@ TEST(LinearMpcTest, FallsBackToLqrWhenTheQpFails) {
 }
 
 TEST(LinearMpcTest, DrivesItsOwnModelToTheTarget) {
-  const MpcConfig config;
+  const MpcConfig config = AlglibEveryTick();
   LinearMpc mpc(config);
   const MpcModel m = BuildMpcModel(config);
   // The model at the 100 Hz control rate.

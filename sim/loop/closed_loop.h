@@ -1,0 +1,108 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "estimator/core/estimate.h"
+#include "sim/control/attitude_controller.h"
+#include "sim/control/flight_reference.h"
+#include "sim/control/handheld_path.h"
+#include "sim/control/position_controller.h"
+#include "sim/loop/clock.h"
+#include "sim/loop/loop_summary.h"
+#include "sim/loop/run_recorder.h"
+#include "sim/physics/plant.h"
+#include "sim/scenario/scenario_config.h"
+
+namespace dve {
+
+/// What the position controller reads. The controller never sees anything else, so an
+/// estimator plugs in here: it consumes the sensor samples of stage 2 and returns its estimate.
+class StateFeedback {
+ public:
+  virtual ~StateFeedback() = default;
+  virtual std::string Describe() const = 0;
+  /// The state the controller acts on at the present tick.
+  virtual StateEstimate Current() const = 0;
+};
+
+/// Truth as the estimate (controller tests): the plant's true p_WB, q_WB and v_WB_W.
+class TruthFeedback : public StateFeedback {
+ public:
+  explicit TruthFeedback(const Plant& plant) : plant_(plant) {}
+  std::string Describe() const override { return "truth (plant state, no estimator)"; }
+  StateEstimate Current() const override;
+
+ private:
+  const Plant& plant_;
+};
+
+/// The closed loop: one ordered step per physics tick (DESIGN.md "The closed loop").
+///   1. the plant applies the command held from the last control tick (through the attitude
+///      loop at the physics rate) and advances one tick; kinematic variants place the body on
+///      its path instead;
+///   2. sensors fire on their own schedules and feed the state feedback (none yet: the
+///      truth-fed and hand-held variants have no sensors in the loop);
+///   3. the position controller fires at its rate, reads only the feedback, and its command is
+///      held from the next tick on (one tick of command delay, kCommandDelayTicks);
+///   4. the recorder logs truth, reference and commands at the control rate.
+/// Variants are the factory functions below.
+class ClosedLoop {
+ public:
+  static constexpr int kCommandDelayTicks = 1;
+
+  /// MPC + attitude loop flying the plant on its true state (control.feedback: truth).
+  static std::unique_ptr<ClosedLoop> TruthFedFlight(const Scenario& scenario,
+                                                    RunRecorder* recorder);
+  /// The sensor unit carried along reference.handheld, moved kinematically; no controller.
+  static std::unique_ptr<ClosedLoop> HandheldPathRun(const Scenario& scenario,
+                                                     RunRecorder* recorder);
+  /// The variant the scenario asks for (reference.kind handheld, else control.feedback).
+  static std::unique_ptr<ClosedLoop> ForScenario(const Scenario& scenario,
+                                                 RunRecorder* recorder);
+
+  /// Stages, rates, frames and seed, as printed at start.
+  std::string Wiring() const;
+  const std::string& variant() const { return variant_; }
+
+  /// One physics tick through stages 1-4.
+  void Step();
+  /// Steps until the scenario's duration.
+  void Run();
+
+  TimeNs now_ns() const { return clock_.now_ns(); }
+  const Plant& plant() const { return plant_; }
+  const LoopSummary& summary() const;
+  /// The attitude command the plant applies on the next tick.
+  const AttitudeCommand& held_command() const { return held_command_; }
+
+ private:
+  ClosedLoop(const Scenario& scenario, std::string variant, RunRecorder* recorder);
+  void ControlAndRecord();  // stages 3 and 4 at the present tick
+
+  Scenario scenario_;
+  std::string variant_;
+  RunRecorder* recorder_;
+  Plant plant_;
+  TickClock clock_;
+  Schedule control_schedule_;
+  TimeNs end_ns_;
+
+  // Flights.
+  std::optional<FlightReference> reference_;
+  std::unique_ptr<StateFeedback> feedback_;
+  std::unique_ptr<PositionController> position_controller_;
+  std::unique_ptr<AttitudeController> attitude_controller_;
+  AttitudeCommand held_command_;     // applied by the plant on this tick
+  AttitudeCommand pending_command_;  // computed at the last control tick, held from the next
+  Eigen::VectorXd rotor_thrusts_N_;  // what the attitude loop asked of the rotors last tick
+  // Hand-held runs.
+  std::optional<HandheldPath> path_;
+
+  mutable LoopSummary summary_;
+  double squared_error_sum_ = 0.0;
+  Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace dve

@@ -1,0 +1,143 @@
+#include "sim/loop/run_recorder.h"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace dve {
+
+struct RunRecorder::File {
+  std::FILE* handle = nullptr;
+  ~File() {
+    if (handle != nullptr) std::fclose(handle);
+  }
+};
+
+namespace {
+
+// Time [s] with nanosecond resolution, exact for TimeNs.
+std::string Seconds(TimeNs t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%lld.%09lld", static_cast<long long>(t / kNsPerSecond),
+                static_cast<long long>(t % kNsPerSecond));
+  return buffer;
+}
+
+void PrintVector(std::FILE* f, const Eigen::VectorXd& v, const char* separator) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) std::fprintf(f, "%s%.9g", separator, v[i]);
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const std::string& directory) : directory_(directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error || !std::filesystem::is_directory(directory)) {
+    throw std::runtime_error("cannot create run directory '" + directory + "': " +
+                             error.message());
+  }
+}
+
+RunRecorder::~RunRecorder() = default;
+
+RunRecorder::File& RunRecorder::Open(std::unique_ptr<File>& file, const std::string& name,
+                                     const char* header) {
+  if (!file) {
+    file = std::make_unique<File>();
+    const std::string path = directory_ + "/" + name;
+    file->handle = std::fopen(path.c_str(), "w");
+    if (file->handle == nullptr) throw std::runtime_error("cannot write '" + path + "'");
+    std::fputs(header, file->handle);
+  }
+  return *file;
+}
+
+void RunRecorder::WriteText(const std::string& file_name, const std::string& text) const {
+  const std::string path = directory_ + "/" + file_name;
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+void RunRecorder::RecordTruth(const TruthState& truth) {
+  std::FILE* csv = Open(truth_csv_, "truth.csv",
+                        "t_s,p_x,p_y,p_z,q_w,q_x,q_y,q_z,v_x,v_y,v_z,w_x,w_y,w_z\n")
+                       .handle;
+  const Eigen::Quaterniond& q = truth.q_WB;
+  std::fputs(Seconds(truth.t).c_str(), csv);
+  PrintVector(csv, truth.p_WB, ",");
+  PrintVector(csv, Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()), ",");
+  PrintVector(csv, truth.v_WB_W, ",");
+  PrintVector(csv, truth.w_WB_B, ",");
+  std::fputc('\n', csv);
+
+  std::FILE* tum = Open(truth_tum_, "truth.tum", "# timestamp tx ty tz qx qy qz qw\n").handle;
+  std::fputs(Seconds(truth.t).c_str(), tum);
+  PrintVector(tum, truth.p_WB, " ");
+  PrintVector(tum, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()), " ");
+  std::fputc('\n', tum);
+}
+
+void RunRecorder::RecordFlight(TimeNs t, const FlightReferencePoint& reference,
+                               const AttitudeCommand& command,
+                               const PositionControllerTrace& trace,
+                               const Eigen::VectorXd& rotor_thrusts_N) {
+  std::FILE* csv = Open(reference_csv_, "reference.csv",
+                        "t_s,p_x,p_y,p_z,v_x,v_y,v_z,a_x,a_y,a_z,yaw\n")
+                       .handle;
+  std::fputs(Seconds(t).c_str(), csv);
+  PrintVector(csv, reference.p_W, ",");
+  PrintVector(csv, reference.v_W, ",");
+  PrintVector(csv, reference.a_W, ",");
+  std::fprintf(csv, ",%.9g\n", reference.yaw);
+
+  std::FILE* tum =
+      Open(reference_tum_, "reference.tum", "# timestamp tx ty tz qx qy qz qw\n").handle;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(reference.yaw, Eigen::Vector3d::UnitZ()));
+  std::fputs(Seconds(t).c_str(), tum);
+  PrintVector(tum, reference.p_W, " ");
+  PrintVector(tum, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()), " ");
+  std::fputc('\n', tum);
+
+  std::string header =
+      "t_s,roll_cmd,pitch_cmd,yaw_rate_cmd,thrust_N,u_roll,u_pitch,u_thrust,d_x,d_y,d_z";
+  for (Eigen::Index i = 0; i < rotor_thrusts_N.size(); ++i) {
+    header += ",rotor_" + std::to_string(i) + "_N";
+  }
+  header += "\n";
+  std::FILE* cmd = Open(commands_csv_, "commands.csv", header.c_str()).handle;
+  std::fputs(Seconds(t).c_str(), cmd);
+  PrintVector(cmd, Eigen::Vector4d(command.roll, command.pitch, command.yaw_rate,
+                                   command.thrust_N), ",");
+  PrintVector(cmd, trace.u, ",");
+  PrintVector(cmd, trace.disturbance_W, ",");
+  PrintVector(cmd, rotor_thrusts_N, ",");
+  std::fputc('\n', cmd);
+}
+
+void RunRecorder::WriteReport(const std::string& scenario_name, std::uint64_t seed,
+                              const std::string& variant, const LoopSummary& s) const {
+  nlohmann::ordered_json report;
+  report["scenario"] = scenario_name;
+  report["seed"] = seed;
+  report["variant"] = variant;
+  report["ticks"] = s.ticks;
+  report["simulated_s"] = s.simulated_s;
+  report["samples"] = s.samples;
+  report["tracking_rms_m"] = s.tracking_rms_m;
+  report["tracking_max_m"] = s.tracking_max_m;
+  report["max_abs_roll_rad"] = s.max_abs_roll_rad;
+  report["max_abs_pitch_rad"] = s.max_abs_pitch_rad;
+  report["path_length_m"] = s.path_length_m;
+  report["controller"] = {{"updates", s.controller.updates},
+                          {"closed_form_solves", s.controller.closed_form_solves},
+                          {"qp_solves", s.controller.qp_solves},
+                          {"lqr_fallbacks", s.controller.lqr_fallbacks},
+                          {"bound_active_updates", s.controller.bound_active_updates},
+                          {"max_qp_iterations", s.controller.max_qp_iterations}};
+  report["mixer_saturated_ticks"] = s.mixer_saturated_ticks;
+  WriteText("report.json", report.dump(2) + "\n");
+}
+
+}  // namespace dve
