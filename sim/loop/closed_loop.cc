@@ -12,11 +12,8 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-std::vector<std::string> ModelFiles(const VehicleConfig& vehicle) {
-  std::vector<std::string> files;
-  if (!vehicle.world.empty()) files.push_back(vehicle.world);
-  files.push_back(vehicle.model);
-  return files;
+std::vector<std::string> ModelFiles(const WorldConfig& world) {
+  return {ResolveRepositoryPath(world.model), ResolveRepositoryPath(world.vehicle)};
 }
 
 KinematicState ToKinematicState(const KinematicSample& s) {
@@ -48,7 +45,7 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, std::string variant, RunRecorde
     : scenario_(scenario),
       variant_(std::move(variant)),
       recorder_(recorder),
-      plant_(Plant::Load(ModelFiles(scenario.vehicle), scenario.rates.physics_period_ns())),
+      plant_(Plant::Load(ModelFiles(scenario.world), scenario.rates.physics_period_ns())),
       clock_(scenario.rates.physics_period_ns()),
       control_schedule_("control", scenario.rates.control_period_ns()),
       end_ns_(SecondsToNs(scenario.duration_s)) {}
@@ -56,9 +53,10 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, std::string variant, RunRecorde
 std::unique_ptr<ClosedLoop> ClosedLoop::TruthFedFlight(const Scenario& scenario,
                                                        RunRecorder* recorder) {
   std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "truth_fed_flight", recorder));
-  const InitialStateConfig& start = scenario.initial_state;
-  loop->plant_.Reset(start.position, so3::FromRollPitchYaw(0.0, 0.0, start.yaw_deg * kDegToRad));
-  loop->reference_.emplace(MakeFlightReference(scenario.reference, start.position));
+  const WorldConfig& world = scenario.world;
+  loop->plant_.Reset(world.start_p_WB,
+                     so3::FromRollPitchYaw(0.0, 0.0, world.start_yaw_deg * kDegToRad));
+  loop->reference_.emplace(MakeFlightReference(scenario.reference, world.start_p_WB));
   loop->feedback_ = std::make_unique<TruthFeedback>(loop->plant_);
   loop->position_controller_ = std::make_unique<PositionController>(
       scenario.control.mpc, ToSeconds(scenario.rates.control_period_ns()));
@@ -96,7 +94,7 @@ std::string ClosedLoop::Wiring() const {
   out << "  frames: W world z-up, B body x-fwd y-left z-up (MuJoCo body 'vehicle'), "
          "truth at B and at site 'imu'\n";
   out << "  models: ";
-  for (const std::string& f : ModelFiles(scenario_.vehicle)) out << f << " ";
+  out << scenario_.world.model << " + " << scenario_.world.vehicle << " ";
   out << "(" << plant_.MassKg() << " kg, " << plant_.RotorCount() << " rotors)\n";
   if (path_) {
     out << "  1. plant      " << r.physics_hz << " Hz  kinematic: body placed on the hand-held "

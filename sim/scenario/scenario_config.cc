@@ -52,9 +52,9 @@ void Scenario::Validate() const {
   }
   RequireInRange("duration_s", duration_s, 1e-3, 1e6);
   ValidateNested("rates", rates);
+  ValidateNested("world", world);
+  ValidateNested("render", render);
   ValidateNested("sensors", sensors);
-  ValidateNested("vehicle", vehicle);
-  ValidateNested("initial_state", initial_state);
   ValidateNested("control", control);
   ValidateNested("reference", reference);
   ValidateNested("pass_criteria", pass_criteria);

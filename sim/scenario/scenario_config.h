@@ -9,7 +9,8 @@
 #include "sim/scenario/pass_criteria_config.h"
 #include "sim/scenario/rates_config.h"
 #include "sim/scenario/reference_config.h"
-#include "sim/scenario/vehicle_config.h"
+#include "sim/scenario/render_config.h"
+#include "sim/scenario/world_config.h"
 
 namespace dve {
 
@@ -32,9 +33,9 @@ struct Scenario {
   std::uint64_t seed = 1;        ///< root seed of every random stream of the run
   double duration_s = 30.0;      ///< simulated time [s]
   RatesConfig rates;
+  WorldConfig world;
+  RenderConfig render;
   SensorsConfig sensors;
-  VehicleConfig vehicle;
-  InitialStateConfig initial_state;
   ControlConfig control;
   ReferenceConfig reference;
   PassCriteriaConfig pass_criteria;
@@ -46,9 +47,9 @@ struct Scenario {
     a.Field("seed", seed);
     a.Field("duration_s", duration_s);
     a.Field("rates", rates);
+    a.Field("world", world);
+    a.Field("render", render);
     a.Field("sensors", sensors);
-    a.Field("vehicle", vehicle);
-    a.Field("initial_state", initial_state);
     a.Field("control", control);
     a.Field("reference", reference);
     a.Field("pass_criteria", pass_criteria);

@@ -11,7 +11,7 @@ Scenario HoverScenario(double duration_s) {
   Scenario s;
   s.name = "hover_test";
   s.duration_s = duration_s;
-  s.initial_state.position = Eigen::Vector3d(0.0, 0.0, 1.0);
+  s.world.start_p_WB = Eigen::Vector3d(0.0, 0.0, 1.0);
   s.reference.kind = "hover";
   s.reference.hover_position = Eigen::Vector3d(0.0, 0.0, 1.0);
   return s;
