@@ -18,3 +18,17 @@ sensors:
     gyro_bias_random_walk: 4.0e-6    # rad/s^2/sqrt(Hz), assumption (see ImuConfig)
     accel_noise_density: 1.37e-3     # m/s^2/sqrt(Hz), VN-100
     accel_bias_random_walk: 5.0e-5   # m/s^3/sqrt(Hz)
+# Flown truth-fed until the estimator closes the loop (control.feedback becomes "estimate"):
+# take-off from a clear spot on the floor, then the rectangle at 1.5 m, above the furniture.
+control:
+  feedback: truth
+reference:
+  kind: rectangle
+  rectangle:
+    start: [-2.4, -0.975, 1.5]
+    length_m: 4.8
+    width_m: 1.95
+    corner: round
+    corner_radius_m: 0.4
+    speed_m_s: 0.5
+    laps: 2

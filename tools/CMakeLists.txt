@@ -6,9 +6,11 @@ add_executable(dve
   dve/main.cc
   dve/version.cc
   dve/validate_command.cc
-  dve/render_command.cc)
+  dve/render_command.cc
+  dve/run_command.cc
+  dve/bench_control_command.cc)
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(dve PRIVATE dve_scenario dve_render CLI11::CLI11 mujoco::mujoco opencv_core
+target_link_libraries(dve PRIVATE dve_scenario dve_render dve_loop CLI11::CLI11 mujoco::mujoco opencv_core
                       opencv_imgcodecs nlohmann_json::nlohmann_json)
 # Tests call the binary by its path; keep it at a predictable place in the build tree.
 set_target_properties(dve PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

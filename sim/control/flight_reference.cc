@@ -210,8 +210,12 @@ FlightReference MakeFlightReference(const ReferenceConfig& reference,
                                     const Eigen::Vector3d& start_p_WB) {
   FlightReference out;
   const Eigen::Vector3d& from = start_p_WB;
+  // Take-off climbs straight up to the first point's altitude, then moves level to it, so a
+  // vehicle starting on the floor clears what stands beside it.
   auto take_off_to = [&](const Eigen::Vector3d& first, double yaw) {
-    out.Append(MakeMinimumJerkMove(from, first, reference.takeoff_speed_m_s, yaw));
+    const Eigen::Vector3d above(from.x(), from.y(), std::max(from.z(), first.z()));
+    out.Append(MakeMinimumJerkMove(from, above, reference.takeoff_speed_m_s, yaw));
+    out.Append(MakeMinimumJerkMove(above, first, reference.takeoff_speed_m_s, yaw));
     out.Append(MakeHold(first, reference.settle_s, yaw));
   };
 

@@ -17,6 +17,9 @@ enum ExitCode : int {
 std::string VersionText();
 
 void AddValidateCommand(CLI::App& app, int& exit_code);
+void AddRunCommand(CLI::App& app, int& exit_code);
+void AddBenchMpcCommand(CLI::App& app, int& exit_code);
+void AddBenchFlightCommand(CLI::App& app, int& exit_code);
 /// `dve render` and `dve bench render`.
 void AddRenderCommand(CLI::App& app, int& exit_code);
 

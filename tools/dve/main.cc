@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
 
   int exit_code = kExitSuccess;
   AddValidateCommand(app, exit_code);
+  AddRunCommand(app, exit_code);
+  AddBenchMpcCommand(app, exit_code);
+  AddBenchFlightCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
 
   try {

@@ -1,0 +1,35 @@
+# The hand-held path alone: the sensor unit carried at walking pace around the paper's
+# 7.6 x 5 x 2.3 m dark room, past the furniture, with gait bobbing and small wobbles. The body
+# is moved kinematically; truth (and IMU truth) comes from the path's analytic derivatives.
+name: dark_room_handheld_path
+description: >-
+  Hand-held loop through the dark room at walking speed (kinematic, no controller).
+seed: 1
+duration_s: 40.0
+rates:
+  physics_hz: 1000.0
+  control_hz: 100.0
+world:
+  model: models/dark_room.xml
+  vehicle: models/hexarotor.xml
+reference:
+  kind: handheld
+  handheld:
+    walking_speed_m_s: 0.8
+    step_frequency_hz: 1.8
+    bob_amplitude_m: 0.015
+    sway_amplitude_m: 0.01
+    roll_amplitude_deg: 2.0
+    pitch_amplitude_deg: 2.0
+    yaw_amplitude_deg: 3.0
+    ramp_s: 1.0
+    # Counter-clockwise around the room's middle, 1.3-1.5 m above the floor, looking ahead.
+    waypoints:
+      - {position: [-0.5, -1.6, 1.4], yaw_deg: 0.0}
+      - {position: [1.5, -1.7, 1.4], yaw_deg: 10.0}
+      - {position: [2.6, -0.3, 1.5], yaw_deg: 80.0}
+      - {position: [1.6, 1.5, 1.4], yaw_deg: 160.0}
+      - {position: [-0.6, 1.4, 1.3], yaw_deg: 180.0}
+      - {position: [-2.6, 0.8, 1.4], yaw_deg: 230.0}
+      - {position: [-2.3, -1.4, 1.5], yaw_deg: 320.0}
+      - {position: [-0.5, -1.6, 1.4], yaw_deg: 360.0}

@@ -1,0 +1,44 @@
+#include "sim/loop/pass_criteria.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace dve {
+namespace {
+
+std::string Format(double value, const char* unit) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.4f %s", value, unit);
+  return buffer;
+}
+
+}  // namespace
+
+std::vector<CriterionResult> CheckPassCriteria(const Scenario& scenario,
+                                               const LoopSummary& summary) {
+  const PassCriteriaConfig& c = scenario.pass_criteria;
+  std::vector<CriterionResult> results;
+  if (c.tracking_rms_max_m > 0.0) {
+    results.push_back({"tracking_rms_max_m", Format(summary.tracking_rms_m, "m"),
+                       Format(c.tracking_rms_max_m, "m"),
+                       summary.tracking_rms_m <= c.tracking_rms_max_m});
+  }
+  if (c.tracking_error_max_m > 0.0) {
+    results.push_back({"tracking_error_max_m", Format(summary.tracking_max_m, "m"),
+                       Format(c.tracking_error_max_m, "m"),
+                       summary.tracking_max_m <= c.tracking_error_max_m});
+  }
+  if (c.tilt_within_limits) {
+    const double to_deg = 180.0 / M_PI;
+    const MpcConfig& mpc = scenario.control.mpc;
+    const double roll = summary.max_abs_roll_rad * to_deg;
+    const double pitch = summary.max_abs_pitch_rad * to_deg;
+    results.push_back({"tilt_within_limits (roll)", Format(roll, "deg"),
+                       Format(mpc.roll_max_deg, "deg"), roll <= mpc.roll_max_deg});
+    results.push_back({"tilt_within_limits (pitch)", Format(pitch, "deg"),
+                       Format(mpc.pitch_max_deg, "deg"), pitch <= mpc.pitch_max_deg});
+  }
+  return results;
+}
+
+}  // namespace dve
