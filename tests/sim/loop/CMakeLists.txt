@@ -1,1 +1,2 @@
-dve_test(closed_loop_test closed_loop_test.cc LIBS dve_loop LABELS component)
+dve_test(clock_test clock_test.cc LIBS dve_loop LABELS unit)
+dve_test(closed_loop_test closed_loop_test.cc LIBS dve_loop dve_scenario LABELS scenario)

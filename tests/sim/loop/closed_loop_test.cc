@@ -3,29 +3,157 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/scenario/scenario_yaml.h"
 
 namespace dve {
 namespace {
 
-Scenario HoverScenario(double duration_s) {
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// Hover at 1 m over the open floor, starting at `start`.
+Scenario HoverScenario(const Eigen::Vector3d& start, double duration_s) {
   Scenario s;
   s.name = "hover_test";
   s.duration_s = duration_s;
-  s.world.start_p_WB = Eigen::Vector3d(0.0, 0.0, 1.0);
+  s.world.model = "models/open_floor.xml";
+  s.world.start_p_WB = start;
   s.reference.kind = "hover";
   s.reference.hover_position = Eigen::Vector3d(0.0, 0.0, 1.0);
   return s;
 }
 
-TEST(ClosedLoopTest, HoversWithinOneCentimetre) {
-  auto loop = ClosedLoop::TruthFedFlight(HoverScenario(10.0), nullptr);
+// Largest distance from the hover point over [from_s, to_s] of the run.
+double WorstHoverError(ClosedLoop& loop, double from_s, double to_s) {
   double worst = 0.0;
-  while (loop->now_ns() < SecondsToNs(10.0)) {
-    loop->Step();
-    worst = std::max(worst, (loop->plant().Truth().p_WB - Eigen::Vector3d(0, 0, 1)).norm());
+  while (loop.now_ns() < SecondsToNs(to_s)) {
+    loop.Step();
+    if (loop.now_ns() >= SecondsToNs(from_s)) {
+      worst = std::max(worst, (loop.plant().Truth().p_WB - Eigen::Vector3d(0, 0, 1)).norm());
+    }
   }
-  std::printf("worst %.6f\n", worst);
+  return worst;
+}
+
+TEST(ClosedLoopTest, TruthFedRectangleMeetsTheTrackingCriteria) {
+  const Scenario scenario = LoadScenarioFile("scenarios/rectangle_flight_truth.yaml");
+  auto loop = ClosedLoop::TruthFedFlight(scenario, nullptr);
+  loop->Run();
+  const LoopSummary& s = loop->summary();
+  // The bounds: 5 cm RMS and 15 cm max against the reference over the whole flight.
+  EXPECT_LE(s.tracking_rms_m, 0.05);
+  EXPECT_LE(s.tracking_max_m, 0.15);
+  EXPECT_LE(s.max_abs_roll_rad * kRadToDeg, scenario.control.mpc.roll_max_deg);
+  EXPECT_LE(s.max_abs_pitch_rad * kRadToDeg, scenario.control.mpc.pitch_max_deg);
+  EXPECT_EQ(s.controller.lqr_fallbacks, 0);
+  EXPECT_EQ(s.controller.updates, 6001);  // 100 Hz over 60 s, including t = 0
+  // Two laps of the loop (2 * 12.81 m) plus the 0.82 m climb, within the tracking error.
+  EXPECT_NEAR(s.path_length_m, 2 * 12.8133 + 0.82, 0.3);
+}
+
+TEST(ClosedLoopTest, TakesOffAndHoversTenSecondsWithinOneCentimetre) {
+  const Scenario scenario = HoverScenario(Eigen::Vector3d(0.0, 0.0, 0.18), 20.0);
+  auto loop = ClosedLoop::TruthFedFlight(scenario, nullptr);
+  // Climb 0.82 m at 0.5 m/s peak: 3.1 s, then settle 2 s; the 10 s hover follows.
+  const double hover_from = 1.875 * 0.82 / 0.5 + 2.0;
+  const double worst = WorstHoverError(*loop, hover_from, hover_from + 10.0);
   EXPECT_LT(worst, 0.01);
+  std::printf("hover after take-off: worst %.5f m over 10 s\n", worst);
+}
+
+TEST(ClosedLoopTest, ReturnsWithinTwoCentimetresWithATenPercentMassError) {
+  for (const double believed_mass_factor : {1.1, 1.0 / 1.1}) {
+    Scenario scenario = HoverScenario(Eigen::Vector3d(0.0, 0.0, 1.0), 10.0);
+    scenario.control.mpc.mass_kg = 2.6 * believed_mass_factor;
+    auto loop = ClosedLoop::TruthFedFlight(scenario, nullptr);
+    const double transient = WorstHoverError(*loop, 0.0, 8.0);
+    const double settled = WorstHoverError(*loop, 8.0, 10.0);
+    // The wrong thrust visibly disturbs the hover (a 10 % thrust error is 1 m/s^2 until the
+    // observer has learnt it; a hover with the right mass stays within 1 mm, see above).
+    EXPECT_GT(transient, 0.005) << "believed mass factor " << believed_mass_factor;
+    EXPECT_LT(settled, 0.02) << "believed mass factor " << believed_mass_factor;
+    std::printf("believed mass x%.3f: worst %.4f m in 0-8 s, %.4f m in 8-10 s\n",
+                believed_mass_factor, transient, settled);
+  }
+}
+
+TEST(ClosedLoopTest, WithoutOffsetFreeTrackingAMassErrorLeavesAnOffset) {
+  Scenario scenario = HoverScenario(Eigen::Vector3d(0.0, 0.0, 1.0), 10.0);
+  scenario.control.mpc.mass_kg = 2.6 * 1.1;
+  scenario.control.mpc.enable_offset_free = false;
+  scenario.control.mpc.enable_integrator = false;
+  auto loop = ClosedLoop::TruthFedFlight(scenario, nullptr);
+  const double settled = WorstHoverError(*loop, 8.0, 10.0);
+  EXPECT_GT(settled, 0.02);
+  std::printf("no offset-free tracking, believed mass x1.1: worst %.4f m in 8-10 s\n", settled);
+}
+
+TEST(ClosedLoopTest, AggressiveMovesUseTheQpAndKeepTheTiltWithinItsLimit) {
+  Scenario scenario = HoverScenario(Eigen::Vector3d(0.0, 0.0, 1.0), 8.0);
+  scenario.reference.kind = "waypoints";
+  scenario.reference.settle_s = 0.0;
+  scenario.reference.waypoints.points = {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(6, 0, 1),
+                                         Eigen::Vector3d(6, 4, 1)};
+  scenario.reference.waypoints.speed_m_s = 6.0;  // far beyond what 25 deg of tilt can follow
+  scenario.control.mpc.roll_max_deg = 15.0;
+  scenario.control.mpc.pitch_max_deg = 15.0;
+  auto loop = ClosedLoop::TruthFedFlight(scenario, nullptr);
+  loop->Run();
+  const LoopSummary& s = loop->summary();
+  EXPECT_GT(s.controller.qp_solves, 0);
+  EXPECT_EQ(s.controller.lqr_fallbacks, 0);
+  EXPECT_GT(s.controller.bound_active_updates, 0);
+  // The commands stay within 15 deg; the true attitude lags them (first order, no overshoot
+  // in the attitude loop's critically damped design), so it stays within the limit too.
+  EXPECT_LE(s.max_abs_roll_rad * kRadToDeg, 15.0);
+  EXPECT_LE(s.max_abs_pitch_rad * kRadToDeg, 15.0);
+}
+
+TEST(ClosedLoopTest, HandheldRunPlacesTheBodyOnThePath) {
+  Scenario scenario = LoadScenarioFile("scenarios/dark_room_handheld_path.yaml");
+  scenario.duration_s = 5.0;
+  auto loop = ClosedLoop::HandheldPathRun(scenario, nullptr);
+  const HandheldPath path(scenario.reference.handheld);
+  while (loop->now_ns() < SecondsToNs(5.0)) {
+    loop->Step();
+    const KinematicSample expected = path.At(ToSeconds(loop->now_ns()));
+    const TruthState& truth = loop->plant().Truth();
+    ASSERT_LT((truth.p_WB - expected.p_WB).norm(), 1e-12);
+    ASSERT_LT((truth.a_WB_W - expected.a_WB_W).norm(), 1e-12);
+    ASSERT_LT(truth.q_WB.angularDistance(expected.q_WB), 1e-9);
+  }
+  EXPECT_GT(loop->summary().path_length_m, 1.0);  // it walked (0.8 m/s after a 1 s ramp)
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ClosedLoopTest, EqualRunsWriteByteIdenticalRunDirectories) {
+  const Scenario scenario = HoverScenario(Eigen::Vector3d(0.0, 0.0, 0.18), 3.0);
+  const std::string base = testing::TempDir() + "/closed_loop_determinism";
+  for (const char* run : {"/a", "/b"}) {
+    RunRecorder recorder(base + run);
+    recorder.WriteText("scenario.yaml", ScenarioToYaml(scenario));
+    auto loop = ClosedLoop::TruthFedFlight(scenario, &recorder);
+    loop->Run();
+    recorder.WriteReport(scenario.name, scenario.seed, loop->variant(), loop->summary());
+  }
+  for (const char* file : {"scenario.yaml", "truth.csv", "truth.tum", "reference.csv",
+                           "reference.tum", "commands.csv", "report.json"}) {
+    const std::string a = ReadFile(base + "/a/" + file);
+    EXPECT_FALSE(a.empty()) << file;
+    EXPECT_EQ(a, ReadFile(base + "/b/" + file)) << file;
+  }
+  // 3 s at 100 Hz, t = 0 included, plus the header line.
+  const std::string tum = ReadFile(base + "/a/truth.tum");
+  EXPECT_EQ(std::count(tum.begin(), tum.end(), '\n'), 302);
 }
 
 }  // namespace
