@@ -1,2 +1,5 @@
 dve_test(box_qp_test box_qp_test.cc LIBS dve_control LABELS unit)
 dve_test(linear_mpc_test linear_mpc_test.cc LIBS dve_control LABELS unit)
+dve_test(flight_reference_test flight_reference_test.cc LIBS dve_control LABELS unit)
+dve_test(handheld_path_test handheld_path_test.cc LIBS dve_control LABELS unit)
+dve_test(mixer_test mixer_test.cc LIBS dve_control LABELS unit)

@@ -1,1 +1,3 @@
 dve_test(scenario_yaml_test scenario_yaml_test.cc LIBS dve_scenario yaml-cpp LABELS unit)
+dve_test(control_config_test control_config_test.cc LIBS dve_scenario LABELS unit)
+dve_test(reference_config_test reference_config_test.cc LIBS dve_scenario LABELS unit)
