@@ -5,7 +5,7 @@ name: dark_room_handheld_path
 description: >-
   Hand-held loop through the dark room at walking speed (kinematic, no controller).
 seed: 1
-duration_s: 40.0
+duration_s: 22.0
 rates:
   physics_hz: 1000.0
   control_hz: 100.0

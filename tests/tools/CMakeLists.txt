@@ -1,3 +1,6 @@
 dve_test(dve_cli_test dve_cli_test.cc LABELS unit)
 target_compile_definitions(dve_cli_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(dve_cli_test dve)
+dve_test(dve_run_test dve_run_test.cc LIBS dve_test_utilities LABELS scenario)
+target_compile_definitions(dve_run_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(dve_run_test dve)
