@@ -84,7 +84,8 @@ class RoundedRectangleLoop {
     const double r = radius_;
     const Eigen::Vector3d side_starts[4] = {
         origin_ + Eigen::Vector3d(r, 0, 0), origin_ + Eigen::Vector3d(length_, r, 0),
-        origin_ + Eigen::Vector3d(length_ - r, width_, 0), origin_ + Eigen::Vector3d(0, width_ - r, 0)};
+        origin_ + Eigen::Vector3d(length_ - r, width_, 0),
+        origin_ + Eigen::Vector3d(0, width_ - r, 0)};
     for (int i = 0; i < 4; ++i) {
       const double heading = 0.5 * M_PI * i;
       const Eigen::Vector3d t(std::cos(heading), std::sin(heading), 0.0);
@@ -131,27 +132,22 @@ class RoundedRectangle : public ReferenceSegment {
   }
   double duration_s() const override { return 2.0 * ramp_ + cruise_; }
   FlightReferencePoint At(double tau) const override {
-    // Speed profile speed * MinimumJerk(tau / ramp) up, constant, mirrored down; s by its
-    // integral, whose ramp part is ramp * speed * (2.5 x^4 - 3 x^5 + x^6).
-    auto ramp_distance = [this](double x) {
-      return ramp_ * speed_ * x * x * x * x * (2.5 + x * (-3.0 + x));
-    };
+    // Arc length s(tau): the speed rises as speed * MinimumJerk(tau / ramp), stays, and falls
+    // mirrored; each ramp covers speed * ramp / 2.
     double s, ds, dds;
     if (tau < ramp_) {
-      const TimeJet h = MinimumJerk(TimeJet{tau / ramp_, 1.0 / ramp_, 0.0});
-      s = ramp_distance(tau / ramp_);
-      ds = speed_ * h.v;
-      dds = speed_ * h.d;
+      const TimeJet x =
+          ramp_ * speed_ * IntegratedMinimumJerk(TimeJet{tau / ramp_, 1.0 / ramp_, 0.0});
+      s = x.v, ds = x.d, dds = x.dd;
     } else if (tau < ramp_ + cruise_) {
       s = 0.5 * speed_ * ramp_ + speed_ * (tau - ramp_);
       ds = speed_;
       dds = 0.0;
     } else {
       const double remaining = std::max(0.0, duration_s() - tau);
-      const TimeJet h = MinimumJerk(TimeJet{remaining / ramp_, -1.0 / ramp_, 0.0});
-      s = distance_ - ramp_distance(remaining / ramp_);
-      ds = speed_ * h.v;
-      dds = speed_ * h.d;
+      const TimeJet x =
+          ramp_ * speed_ * IntegratedMinimumJerk(TimeJet{remaining / ramp_, -1.0 / ramp_, 0.0});
+      s = distance_ - x.v, ds = -x.d, dds = -x.dd;
     }
     Eigen::Vector3d p, dp, ddp;
     loop_.Evaluate(s, p, dp, ddp);

@@ -106,7 +106,8 @@ std::string ClosedLoop::Wiring() const {
         << "+ mixer -> rotor lag -> MuJoCo step; command held from the last control tick ("
         << kCommandDelayTicks << " tick delay)\n";
     out << "  2. sensors    none in this variant\n";
-    out << "  3. control    " << r.control_hz << " Hz  linear MPC (" << scenario_.control.mpc.horizon_steps
+    out << "  3. control    " << r.control_hz << " Hz  linear MPC ("
+        << scenario_.control.mpc.horizon_steps
         << " x " << scenario_.control.mpc.prediction_step_s << " s, ALGLIB QuickQP, LQR fallback) "
         << "on " << feedback_->Describe() << "; reference " << scenario_.reference.kind << " ("
         << reference_->end_time_s() << " s)\n";
@@ -185,7 +186,9 @@ const LoopSummary& ClosedLoop::summary() const {
           ? std::sqrt(squared_error_sum_ / static_cast<double>(summary_.samples))
           : 0.0;
   if (position_controller_) summary_.controller = position_controller_->report();
-  if (attitude_controller_) summary_.mixer_saturated_ticks = attitude_controller_->saturated_ticks();
+  if (attitude_controller_) {
+    summary_.mixer_saturated_ticks = attitude_controller_->saturated_ticks();
+  }
   return summary_;
 }
 

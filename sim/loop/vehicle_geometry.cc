@@ -15,7 +15,8 @@ MultirotorGeometry VehicleGeometry(const Plant& plant) {
   MultirotorGeometry g;
   g.mass_kg = plant.MassKg();
   // body_inertia is the diagonal in the body's inertial frame (body_iquat relative to B).
-  const Eigen::Matrix3d R_BInertial = Quat(m->body_iquat + 4 * body).normalized().toRotationMatrix();
+  const Eigen::Matrix3d R_BInertial =
+      Quat(m->body_iquat + 4 * body).normalized().toRotationMatrix();
   const Eigen::Vector3d diagonal(m->body_inertia[3 * body], m->body_inertia[3 * body + 1],
                                  m->body_inertia[3 * body + 2]);
   g.inertia_B = R_BInertial * diagonal.asDiagonal() * R_BInertial.transpose();

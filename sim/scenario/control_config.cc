@@ -39,12 +39,14 @@ void MpcConfig::Validate() const {
   RequireAtLeast("thrust_min_m_s2", thrust_min_m_s2, 0.0);
   if (!(thrust_min_m_s2 < kGravity)) {
     throw ConfigError("thrust_min_m_s2", "must be below gravity " + FormatValue(kGravity) +
-                                         " so the vehicle can descend, got " + FormatValue(thrust_min_m_s2));
+                                             " so the vehicle can descend, got " +
+                                             FormatValue(thrust_min_m_s2));
   }
   RequireFinite("thrust_max_m_s2", thrust_max_m_s2);
   if (!(thrust_max_m_s2 > kGravity)) {
     throw ConfigError("thrust_max_m_s2", "must exceed gravity " + FormatValue(kGravity) +
-                                         " so the vehicle can climb, got " + FormatValue(thrust_max_m_s2));
+                                             " so the vehicle can climb, got " +
+                                             FormatValue(thrust_max_m_s2));
   }
   RequirePositive("yaw_rate_max_deg_s", yaw_rate_max_deg_s);
   RequireAtLeast("yaw_gain", yaw_gain, 0.0);

@@ -98,8 +98,9 @@ struct HandheldPathConfig {
 
 /// What the vehicle (or the hand) follows. Flown kinds (hover, rectangle, waypoints) begin with
 /// a take-off: a minimum-jerk climb from the start position straight up to the altitude of the
-/// pattern's first point, a level minimum-jerk move to that point, then settle_s at rest there; after the pattern the last point is held. "handheld" moves the
-/// sensor unit kinematically along handheld, with no controller.
+/// pattern's first point, a level minimum-jerk move to that point, then settle_s at rest there;
+/// after the pattern the last point is held. "handheld" moves the sensor unit kinematically
+/// along handheld, with no controller.
 struct ReferenceConfig {
   std::string kind = "hover";  ///< hover | rectangle | waypoints | handheld
   Eigen::Vector3d hover_position = Eigen::Vector3d(0.0, 0.0, 1.0);  ///< p_W for hover [m]

@@ -57,7 +57,9 @@ TEST(FlightReferenceTest, StopRectangleVisitsEveryCornerAtRest) {
     t += 1.875 * sides[i % 4] / config.rectangle.speed_m_s;
   }
   EXPECT_NEAR(t, reference.end_time_s(), 1e-9);
-  for (double s = 0.3; s < reference.end_time_s(); s += 1.7) ExpectConsistentDerivatives(reference, s);
+  for (double s = 0.3; s < reference.end_time_s(); s += 1.7) {
+    ExpectConsistentDerivatives(reference, s);
+  }
 }
 
 TEST(FlightReferenceTest, RoundRectangleKeepsItsSpeedAndCornerRadius) {
@@ -83,7 +85,9 @@ TEST(FlightReferenceTest, RoundRectangleKeepsItsSpeedAndCornerRadius) {
   EXPECT_TRUE(saw_corner);
   EXPECT_LT(reference.At(reference.end_time_s()).v_W.norm(), 1e-9);
   EXPECT_LT((reference.At(reference.end_time_s()).p_W - first).norm(), 1e-9);  // back home
-  for (double s = 0.3; s < reference.end_time_s(); s += 1.3) ExpectConsistentDerivatives(reference, s);
+  for (double s = 0.3; s < reference.end_time_s(); s += 1.3) {
+    ExpectConsistentDerivatives(reference, s);
+  }
 }
 
 TEST(FlightReferenceTest, TakeOffClimbsStraightUpBeforeMovingLevel) {
