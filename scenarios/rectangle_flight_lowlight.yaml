@@ -12,6 +12,11 @@ rates:
   imu_hz: 200.0
   camera_hz: 10.0
   control_hz: 100.0
+world:
+  model: models/flight_arena.xml     # lit west half, very dark east half
+  vehicle: models/hexarotor.xml
+  start_p_WB: [-2.4, -0.975, 1.2]    # south-west corner of the rectangle [m]
+  start_yaw_deg: 0.0
 sensors:
   imu:
     gyro_noise_density: 6.11e-5      # rad/s/sqrt(Hz), VN-100
@@ -19,13 +24,13 @@ sensors:
     accel_noise_density: 1.37e-3     # m/s^2/sqrt(Hz), VN-100
     accel_bias_random_walk: 5.0e-5   # m/s^3/sqrt(Hz)
 # Flown truth-fed until the estimator closes the loop (control.feedback becomes "estimate"):
-# take-off from a clear spot on the floor, then the rectangle at 1.5 m, above the furniture.
+# from the start pose, two laps of the rectangle at the start altitude.
 control:
   feedback: truth
 reference:
   kind: rectangle
   rectangle:
-    start: [-2.4, -0.975, 1.5]
+    start: [-2.4, -0.975, 1.2]
     length_m: 4.8
     width_m: 1.95
     corner: round

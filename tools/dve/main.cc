@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   AddBenchMpcCommand(app, exit_code);
   AddBenchFlightCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
+  AddScoreCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);
