@@ -63,13 +63,15 @@ std::vector<MpcProblem> ProblemsAlongReference(const Scenario& scenario, double 
 
 struct SolveStats {
   double median_ms, p95_ms;
-  long alglib, closed_form, fallback;
+  long alglib, closed_form, fallback, on_bound;
 };
 
 SolveStats TimeSolves(const MpcConfig& config, const std::vector<MpcProblem>& problems) {
   LinearMpc mpc(config);
   std::vector<double> ms;
-  SolveStats s{0, 0, 0, 0, 0};
+  SolveStats s{0, 0, 0, 0, 0, 0};
+  const Eigen::VectorXd lower = mpc.u_min().replicate(mpc.horizon(), 1);
+  const Eigen::VectorXd upper = mpc.u_max().replicate(mpc.horizon(), 1);
   for (const MpcProblem& p : problems) {
     const auto a = Clock::now();
     const MpcSolution solution = mpc.Solve(p);
@@ -77,6 +79,8 @@ SolveStats TimeSolves(const MpcConfig& config, const std::vector<MpcProblem>& pr
     s.fallback += solution.used_fallback;
     s.closed_form += solution.closed_form;
     s.alglib += !solution.used_fallback && !solution.closed_form;
+    s.on_bound += ((solution.plan - lower).minCoeff() < 1e-9 ||
+                   (upper - solution.plan).minCoeff() < 1e-9);
   }
   s.median_ms = Percentile(ms, 0.5);
   s.p95_ms = Percentile(ms, 0.95);
@@ -118,11 +122,11 @@ int RunBenchMpc(const std::string& scenario_path) {
   const SolveStats h = TimeSolves(alglib, hard);
   std::printf("  baseline: bare ALGLIB QuickQP on the same QPs   median %.4f ms\n", bare);
   std::printf("  MPC, ALGLIB every tick, 3 cm off reference     median %.4f ms  p95 %.4f ms  "
-              "(%.2fx baseline; %ld QP, %ld fallback)\n",
-              a.median_ms, a.p95_ms, a.median_ms / bare, a.alglib, a.fallback);
-  std::printf("  MPC, ALGLIB every tick, 2 m off (bounds bind)  median %.4f ms  p95 %.4f ms  "
-              "(%ld QP, %ld fallback)\n",
-              h.median_ms, h.p95_ms, h.alglib, h.fallback);
+              "(%.2fx baseline; %ld QP, %ld fallback; a bound binds in %ld)\n",
+              a.median_ms, a.p95_ms, a.median_ms / bare, a.alglib, a.fallback, a.on_bound);
+  std::printf("  MPC, ALGLIB every tick, 2 m off reference      median %.4f ms  p95 %.4f ms  "
+              "(%ld QP, %ld fallback; a bound binds in %ld)\n",
+              h.median_ms, h.p95_ms, h.alglib, h.fallback, h.on_bound);
   std::printf("  MPC, closed form first (default), 3 cm off     median %.4f ms  p95 %.4f ms  "
               "(%ld closed form, %ld QP)\n",
               f.median_ms, f.p95_ms, f.closed_form, f.alglib);
