@@ -13,10 +13,13 @@ add_executable(dve
   dve/version.cc
   dve/validate_command.cc
   dve/render_command.cc
-  dve/score_command.cc)
+  dve/score_command.cc
+  dve/run_command.cc
+  dve/bench_control_command.cc)
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(dve PRIVATE dve_scenario dve_render dve_eval CLI11::CLI11 mujoco::mujoco
-                      opencv_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
+target_link_libraries(dve PRIVATE dve_scenario dve_render dve_eval dve_loop CLI11::CLI11
+                      mujoco::mujoco opencv_core opencv_imgcodecs opencv_imgproc
+                      nlohmann_json::nlohmann_json)
 # Tests call the binary by its path; keep it at a predictable place in the build tree.
 add_dependencies(dve dve_build_info)
 set_target_properties(dve PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -55,6 +55,9 @@ void Scenario::Validate() const {
   ValidateNested("world", world);
   ValidateNested("render", render);
   ValidateNested("sensors", sensors);
+  ValidateNested("control", control);
+  ValidateNested("reference", reference);
+  ValidateNested("pass_criteria", pass_criteria);
 }
 
 }  // namespace dve

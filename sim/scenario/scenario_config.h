@@ -4,8 +4,11 @@
 #include <string>
 
 #include "estimator/core/config.h"
+#include "sim/scenario/control_config.h"
 #include "sim/scenario/imu_config.h"
+#include "sim/scenario/pass_criteria_config.h"
 #include "sim/scenario/rates_config.h"
+#include "sim/scenario/reference_config.h"
 #include "sim/scenario/render_config.h"
 #include "sim/scenario/world_config.h"
 
@@ -33,6 +36,9 @@ struct Scenario {
   WorldConfig world;
   RenderConfig render;
   SensorsConfig sensors;
+  ControlConfig control;
+  ReferenceConfig reference;
+  PassCriteriaConfig pass_criteria;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -44,6 +50,9 @@ struct Scenario {
     a.Field("world", world);
     a.Field("render", render);
     a.Field("sensors", sensors);
+    a.Field("control", control);
+    a.Field("reference", reference);
+    a.Field("pass_criteria", pass_criteria);
   }
   void Validate() const;
 };
