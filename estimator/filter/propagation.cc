@@ -1,0 +1,144 @@
+#include "estimator/filter/propagation.h"
+
+#include "estimator/core/so3.h"
+#include "estimator/filter/bearing.h"
+
+namespace dve::filter {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+void PropagateMean(const ImuInterval& imu, const CameraMount& mount, double gravity,
+                   FilterState& state, PropagationJacobians* jacobians) {
+  NavState& nav = state.nav;
+  const double dt = imu.dt;
+  const Vector3d w = imu.w_m - nav.b_g;
+  const Vector3d f = imu.f_m - nav.b_a;
+  const Matrix3d R = nav.q_WI.toRotationMatrix();
+  const Vector3d g_W(0.0, 0.0, -gravity);
+  const Vector3d g_I = R.transpose() * g_W;
+  const Vector3d v = nav.v_I;
+  const Matrix3d R_CI = mount.R_IC.transpose();
+  const Vector3d v_C = R_CI * (v + w.cross(mount.p_IC));
+  const Vector3d w_C = R_CI * w;
+
+  if (jacobians != nullptr) {
+    auto& J = jacobians->nav;
+    const Matrix3d I3 = Matrix3d::Identity();
+    J.setIdentity();
+    J.block<3, 3>(kPos, kAtt) = -dt * R * so3::Hat(v) - 0.5 * dt * dt * R * so3::Hat(f);
+    J.block<3, 3>(kPos, kVel) = dt * R;
+    J.block<3, 3>(kPos, kBa) = -0.5 * dt * dt * R;
+    J.block<3, 3>(kAtt, kAtt) = so3::Exp(w * dt).toRotationMatrix().transpose();
+    const Matrix3d att_d_w = dt * so3::RightJacobian(w * dt);
+    J.block<3, 3>(kAtt, kBg) = -att_d_w;
+    J.block<3, 3>(kVel, kAtt) = dt * so3::Hat(g_I);
+    J.block<3, 3>(kVel, kVel) = I3 - dt * so3::Hat(w);
+    J.block<3, 3>(kVel, kBg) = -dt * so3::Hat(v);
+    J.block<3, 3>(kVel, kBa) = -dt * I3;
+
+    auto& Jw = jacobians->nav_d_w;
+    Jw.setZero();
+    Jw.block<3, 3>(kAtt, 0) = att_d_w;
+    Jw.block<3, 3>(kVel, 0) = dt * so3::Hat(v);
+    auto& Jf = jacobians->nav_d_f;
+    Jf.setZero();
+    Jf.block<3, 3>(kPos, 0) = 0.5 * dt * dt * R;
+    Jf.block<3, 3>(kVel, 0) = dt * I3;
+    jacobians->features.resize(state.slots.size());
+  }
+
+  const Matrix3d dvC_dbg = R_CI * so3::Hat(mount.p_IC);
+  for (std::size_t i = 0; i < state.slots.size(); ++i) {
+    FeatureSlot& slot = state.slots[i];
+    if (!slot.active) continue;
+    const FeatureRate rate = FeatureDynamics(slot.x, v_C, w_C);
+    if (jacobians != nullptr) {
+      auto& blocks = jacobians->features[i];
+      blocks.d_self = Matrix3d::Identity() + dt * rate.d_feature;
+      blocks.d_v = dt * rate.d_v_C * R_CI;
+      blocks.d_bg = dt * (rate.d_v_C * dvC_dbg - rate.d_w_C * R_CI);
+    }
+    slot.x += dt * rate.rate;
+  }
+
+  nav.p_WI += dt * (R * v) + 0.5 * dt * dt * (R * f + g_W);
+  nav.q_WI = (nav.q_WI * so3::Exp(w * dt)).normalized();
+  nav.v_I = v + dt * (-w.cross(v) + f + g_I);
+}
+
+void PropagateCovariance(const PropagationJacobians& jacobians, const FilterState& state,
+                         const FilterImuNoiseConfig& noise, const FilterFeatureConfig& features,
+                         double dt, Eigen::MatrixXd& P, PropagationWorkspace& workspace) {
+  const int n = static_cast<int>(P.rows());
+  Eigen::MatrixXd& A = workspace.scratch;
+  A.resize(n, n);
+  const auto& F = jacobians.nav;
+
+  // A = P Phi^T, column blocks.
+  A.leftCols<kNavDim>().noalias() = P.leftCols<kNavDim>() * F.transpose();
+  for (int i = 0; i < state.max_features(); ++i) {
+    const int c = FeatureIndex(i);
+    if (!state.slots[i].active) {
+      A.middleCols<3>(c).setZero();
+      continue;
+    }
+    const auto& b = jacobians.features[i];
+    A.middleCols<3>(c).noalias() = P.middleCols<3>(c) * b.d_self.transpose();
+    A.middleCols<3>(c).noalias() += P.middleCols<3>(kVel) * b.d_v.transpose();
+    A.middleCols<3>(c).noalias() += P.middleCols<3>(kBg) * b.d_bg.transpose();
+  }
+  // P = Phi A, row blocks.
+  P.topRows<kNavDim>().noalias() = F * A.topRows<kNavDim>();
+  for (int i = 0; i < state.max_features(); ++i) {
+    const int r = FeatureIndex(i);
+    if (!state.slots[i].active) {
+      P.middleRows<3>(r).setZero();
+      continue;
+    }
+    const auto& b = jacobians.features[i];
+    P.middleRows<3>(r).noalias() = b.d_self * A.middleRows<3>(r);
+    P.middleRows<3>(r).noalias() += b.d_v * A.middleRows<3>(kVel);
+    P.middleRows<3>(r).noalias() += b.d_bg * A.middleRows<3>(kBg);
+  }
+
+  // Gyro white noise reaches attitude, velocity and every feature: a rank-3 term.
+  Eigen::MatrixXd& G = workspace.noise_input;
+  G.setZero(n, 3);
+  G.topRows<kNavDim>() = jacobians.nav_d_w;
+  for (int i = 0; i < state.max_features(); ++i) {
+    if (state.slots[i].active) G.middleRows<3>(FeatureIndex(i)) = jacobians.features[i].d_bg;
+  }
+  const double gyro_var = noise.gyro_noise_density * noise.gyro_noise_density / dt;
+  P.noalias() += (gyro_var * G) * G.transpose();
+  // Accel white noise reaches position and velocity only.
+  const double accel_var = noise.accel_noise_density * noise.accel_noise_density / dt;
+  P.topLeftCorner<kNavDim, kNavDim>().noalias() +=
+      (accel_var * jacobians.nav_d_f) * jacobians.nav_d_f.transpose();
+  // Random walks.
+  const double bg_var = noise.gyro_bias_random_walk * noise.gyro_bias_random_walk * dt;
+  const double ba_var = noise.accel_bias_random_walk * noise.accel_bias_random_walk * dt;
+  const double bearing_var = features.bearing_random_walk * features.bearing_random_walk * dt;
+  const double rho_var =
+      features.inverse_depth_random_walk * features.inverse_depth_random_walk * dt;
+  for (int k = 0; k < 3; ++k) {
+    P(kBg + k, kBg + k) += bg_var;
+    P(kBa + k, kBa + k) += ba_var;
+  }
+  for (int i = 0; i < state.max_features(); ++i) {
+    if (!state.slots[i].active) continue;
+    const int r = FeatureIndex(i);
+    P(r, r) += bearing_var;
+    P(r + 1, r + 1) += bearing_var;
+    P(r + 2, r + 2) += rho_var;
+  }
+}
+
+void Propagate(const ImuInterval& imu, const CameraMount& mount, const FilterConfig& config,
+               FilterState& state, PropagationWorkspace& workspace) {
+  PropagateMean(imu, mount, config.gravity, state, &workspace.jacobians);
+  PropagateCovariance(workspace.jacobians, state, config.imu_noise, config.features, imu.dt,
+                      state.covariance, workspace);
+}
+
+}  // namespace dve::filter

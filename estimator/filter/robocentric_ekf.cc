@@ -1,0 +1,254 @@
+#include "estimator/filter/robocentric_ekf.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "estimator/core/so3.h"
+#include "estimator/filter/bearing.h"
+
+namespace dve::filter {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+CameraMount MountFromConfig(const FilterExtrinsicsConfig& e) {
+  CameraMount mount;
+  const Eigen::Vector3d rpy = e.rpy_IC_deg * kDegToRad;
+  mount.R_IC = so3::FromRollPitchYaw(rpy[0], rpy[1], rpy[2]).toRotationMatrix();
+  mount.p_IC = e.p_IC_m;
+  return mount;
+}
+
+bool InsideImage(const Eigen::Vector2d& uv, const CameraIntrinsics& k, double margin) {
+  return uv.x() >= margin - 0.5 && uv.y() >= margin - 0.5 &&
+         uv.x() <= k.width_px - 0.5 - margin && uv.y() <= k.height_px - 0.5 - margin;
+}
+
+}  // namespace
+
+RobocentricEkf::RobocentricEkf(const FilterConfig& config)
+    : config_((config.Validate(), config)),
+      mount_(MountFromConfig(config.extrinsics)),
+      state_(config.features.max_features) {}
+
+void RobocentricEkf::Initialize(TimeNs /*t*/, const NavState& nav,
+                                const Eigen::Matrix<double, kNavDim, kNavDim>& nav_covariance) {
+  state_ = FilterState(config_.features.max_features);
+  state_.nav = nav;
+  state_.covariance.topLeftCorner<kNavDim, kNavDim>() =
+      0.5 * (nav_covariance + nav_covariance.transpose());
+  initialized_ = true;
+  divergence_ = Divergence{};
+  gating_failure_streak_ = 0;
+}
+
+void RobocentricEkf::Propagate(TimeNs t, const ImuInterval& imu) {
+  if (!initialized_ || divergence_.diverged || !(imu.dt > 0.0)) return;
+  filter::Propagate(imu, mount_, config_, state_, propagation_workspace_);
+  CheckHealth(t, false);
+}
+
+void RobocentricEkf::DropSlot(int slot) {
+  FeatureSlot& s = state_.slots[slot];
+  s.active = false;
+  s.misses = 0;
+  const int r = FeatureIndex(slot);
+  state_.covariance.middleRows<3>(r).setZero();
+  state_.covariance.middleCols<3>(r).setZero();
+}
+
+FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
+                                   const CameraIntrinsics& intrinsics) {
+  FrameReport report;
+  report.t = t;
+  for (const Feature& d : detections) ++report.detected[d.modality];
+  report.tracked_before = state_.ActiveCount();
+  if (!initialized_ || divergence_.diverged) {
+    report.tracked_after = report.tracked_before;
+    return report;
+  }
+
+  const FilterFeatureConfig& fc = config_.features;
+  const double pixel_var = fc.pixel_noise_px * fc.pixel_noise_px;
+  std::vector<bool> taken(detections.size(), false);
+  double chi2_sum = 0.0;
+  int matched_total = 0;
+
+  for (int i = 0; i < state_.max_features(); ++i) {
+    FeatureSlot& slot = state_.slots[i];
+    if (!slot.active) continue;
+    const FeaturePrediction prediction = PredictFeature(state_, i, intrinsics, pixel_var);
+    if (!prediction.valid || !InsideImage(prediction.uv_px, intrinsics, fc.image_margin_px)) {
+      DropSlot(i);
+      ++report.lost;
+      continue;
+    }
+    const int j = SearchDetection(prediction, slot.descriptor, detections, taken, fc);
+    if (j < 0) {
+      ++slot.misses;
+      continue;
+    }
+    const Feature& detection = detections[j];
+    ++report.matched[detection.modality];
+    ++matched_total;
+    const double chi2 = InnovationChi2(prediction, detection.uv_px);
+    if (!(chi2 <= fc.gate_chi2)) {
+      ++report.gated[detection.modality];
+      ++slot.misses;
+      continue;
+    }
+    taken[j] = true;
+    ApplyPixelUpdate(i, prediction, detection.uv_px, state_, update_workspace_);
+    ++report.used[detection.modality];
+    chi2_sum += chi2;
+    slot.misses = 0;
+    slot.descriptor = detection.descriptor;
+  }
+  Eigen::MatrixXd& P = state_.covariance;
+  P = 0.5 * (P + P.transpose()).eval();
+
+  // Drop features missed too often or whose inverse depth left the physical range.
+  for (int i = 0; i < state_.max_features(); ++i) {
+    FeatureSlot& slot = state_.slots[i];
+    if (!slot.active) continue;
+    if (slot.misses > fc.max_misses || !(slot.x[2] > 0.0)) {
+      DropSlot(i);
+      ++report.lost;
+    }
+  }
+  AddNewFeatures(detections, taken, intrinsics, report);
+
+  report.tracked_after = state_.ActiveCount();
+  const int used_total = report.used.Total();
+  report.mean_used_chi2 = used_total > 0 ? chi2_sum / used_total : 0.0;
+  gating_failure_streak_ = (matched_total > 0 && used_total == 0) ? gating_failure_streak_ + 1 : 0;
+  CheckHealth(t, true);
+  return report;
+}
+
+void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::vector<bool>& taken,
+                                    const CameraIntrinsics& intrinsics, FrameReport& report) {
+  const FilterFeatureConfig& fc = config_.features;
+  const FilterDepthConfig& dc = config_.depth;
+  std::vector<int> free_slots;
+  for (int i = 0; i < state_.max_features(); ++i) {
+    if (!state_.slots[i].active) free_slots.push_back(i);
+  }
+  if (free_slots.empty()) return;
+
+  // Pixels to keep away from: the predicted pixels of tracked features, then each new one.
+  std::vector<Eigen::Vector2d> occupied;
+  for (int i = 0; i < state_.max_features(); ++i) {
+    const FeatureSlot& s = state_.slots[i];
+    if (!s.active) continue;
+    const PixelPrediction p = ProjectBearing(intrinsics, s.x[0], s.x[1]);
+    if (p.valid) occupied.push_back(p.uv_px);
+  }
+  // Candidates by score, best first; the front end's order breaks ties.
+  std::vector<int> order(detections.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return detections[a].score > detections[b].score;
+  });
+  const double min_d2 = fc.min_spacing_px * fc.min_spacing_px;
+  const double pixel_var = fc.pixel_noise_px * fc.pixel_noise_px;
+  std::size_t next_free = 0;
+  for (const int j : order) {
+    if (next_free == free_slots.size()) break;
+    if (taken[j]) continue;
+    const Feature& d = detections[j];
+    if (!InsideImage(d.uv_px, intrinsics, fc.image_margin_px)) continue;
+    const bool crowded = std::any_of(occupied.begin(), occupied.end(), [&](const auto& o) {
+      return (o - d.uv_px).squaredNorm() < min_d2;
+    });
+    if (crowded) continue;
+
+    const int slot_index = free_slots[next_free++];
+    FeatureSlot& slot = state_.slots[slot_index];
+    const BearingFromPixel bearing = UnprojectPixel(intrinsics, d.uv_px);
+    const double mu_z = std::cos(bearing.angles[0]) * std::cos(bearing.angles[1]);
+    const bool has_depth = d.depth_m >= dc.min_depth_m && d.depth_m <= dc.max_depth_m;
+    double rho, rho_sigma;
+    if (has_depth) {
+      // rho = 1 / distance = mu_z / z; D435: sigma_z = z^2 s / (f B), so sigma_rho = mu_z s / (f B).
+      rho = mu_z / d.depth_m;
+      rho_sigma = mu_z * dc.subpixel_px / (intrinsics.fx * dc.baseline_m);
+    } else {
+      rho = dc.prior_inverse_depth;
+      rho_sigma = dc.prior_inverse_depth_sigma;
+    }
+    slot.active = true;
+    slot.x = {bearing.angles[0], bearing.angles[1], rho};
+    slot.descriptor = d.descriptor;
+    slot.modality = d.modality;
+    slot.depth_initialised = has_depth;
+    slot.misses = 0;
+    slot.id = next_feature_id_++;
+    // A new robot-centric feature is a function of this frame's measurement only, so it is
+    // uncorrelated with the rest of the state.
+    const int r = FeatureIndex(slot_index);
+    Eigen::MatrixXd& P = state_.covariance;
+    P.middleRows<3>(r).setZero();
+    P.middleCols<3>(r).setZero();
+    P.block<2, 2>(r, r) = pixel_var * bearing.d_pixel * bearing.d_pixel.transpose();
+    P(r + 2, r + 2) = rho_sigma * rho_sigma;
+    occupied.push_back(d.uv_px);
+    ++report.initialised[d.modality];
+    report.depth_initialised += has_depth ? 1 : 0;
+  }
+}
+
+void RobocentricEkf::Diverge(TimeNs t, const std::string& reason) {
+  if (divergence_.diverged) return;
+  divergence_.diverged = true;
+  divergence_.t = t;
+  divergence_.reason = reason;
+}
+
+void RobocentricEkf::CheckHealth(TimeNs t, bool full) {
+  const NavState& nav = state_.nav;
+  const Eigen::MatrixXd& P = state_.covariance;
+  const bool nav_finite = nav.p_WI.allFinite() && nav.q_WI.coeffs().allFinite() &&
+                          nav.v_I.allFinite() && nav.b_g.allFinite() && nav.b_a.allFinite();
+  if (!nav_finite || !P.diagonal().allFinite()) return Diverge(t, "non-finite state");
+  for (int k = 0; k < kNavDim; ++k) {
+    if (!(P(k, k) > 0.0)) return Diverge(t, "covariance not positive definite");
+  }
+  const FilterHealthConfig& hc = config_.health;
+  if (nav.v_I.norm() > hc.max_speed) return Diverge(t, "implausible speed");
+  const double v_sigma = std::sqrt(P.block<3, 3>(kVel, kVel).trace());
+  if (v_sigma > hc.max_velocity_sigma) return Diverge(t, "velocity uncertainty exploded");
+  const Eigen::Matrix3d R = nav.q_WI.toRotationMatrix();
+  const Eigen::Matrix3d att_W = R * P.block<3, 3>(kAtt, kAtt) * R.transpose();
+  if (std::sqrt(std::max(att_W(0, 0), att_W(1, 1))) > hc.max_roll_pitch_sigma) {
+    return Diverge(t, "roll/pitch uncertainty exploded");
+  }
+  if (!full) return;
+  if (!P.allFinite()) return Diverge(t, "non-finite covariance");
+  for (const FeatureSlot& s : state_.slots) {
+    if (s.active && !s.x.allFinite()) return Diverge(t, "non-finite state");
+  }
+  // Positive definiteness of the active part.
+  std::vector<int> index;
+  for (int k = 0; k < kNavDim; ++k) index.push_back(k);
+  for (int i = 0; i < state_.max_features(); ++i) {
+    if (!state_.slots[i].active) continue;
+    for (int k = 0; k < 3; ++k) index.push_back(FeatureIndex(i) + k);
+  }
+  const int m = static_cast<int>(index.size());
+  Eigen::MatrixXd active(m, m);
+  for (int c = 0; c < m; ++c) {
+    for (int r = 0; r < m; ++r) active(r, c) = P(index[r], index[c]);
+  }
+  if (active.llt().info() != Eigen::Success) {
+    return Diverge(t, "covariance not positive definite");
+  }
+  if (gating_failure_streak_ >= hc.max_gating_failure_frames) {
+    return Diverge(t, "every match gated for " + std::to_string(gating_failure_streak_) +
+                          " frames in a row");
+  }
+}
+
+}  // namespace dve::filter

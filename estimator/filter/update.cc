@@ -1,0 +1,84 @@
+#include "estimator/filter/update.h"
+
+#include <cmath>
+
+#include "estimator/core/so3.h"
+#include "estimator/filter/bearing.h"
+
+namespace dve::filter {
+
+FeaturePrediction PredictFeature(const FilterState& state, int slot,
+                                 const CameraIntrinsics& intrinsics, double pixel_var) {
+  FeaturePrediction out;
+  const FeatureSlot& s = state.slots[slot];
+  const PixelPrediction pixel = ProjectBearing(intrinsics, s.x[0], s.x[1]);
+  if (!pixel.valid) return out;
+  out.valid = true;
+  out.uv_px = pixel.uv_px;
+  out.d_bearing = pixel.d_bearing;
+  const int b = FeatureIndex(slot);
+  const Eigen::Matrix2d P_bb = state.covariance.block<2, 2>(b, b);
+  out.S = pixel.d_bearing * P_bb * pixel.d_bearing.transpose() +
+          pixel_var * Eigen::Matrix2d::Identity();
+  return out;
+}
+
+double InnovationChi2(const FeaturePrediction& prediction, const Eigen::Vector2d& measured_px) {
+  const Eigen::Vector2d y = measured_px - prediction.uv_px;
+  return y.dot(prediction.S.ldlt().solve(y));
+}
+
+int SearchDetection(const FeaturePrediction& prediction, const Descriptor256& descriptor,
+                    const FeatureList& detections, const std::vector<bool>& taken,
+                    const FilterFeatureConfig& config) {
+  const Eigen::Matrix2d S_inv = prediction.S.inverse();
+  const double window_chi2 = config.search_sigma * config.search_sigma;
+  const double min_r2 = config.search_min_radius_px * config.search_min_radius_px;
+  const double max_r2 = config.search_max_radius_px * config.search_max_radius_px;
+  int best = -1;
+  int best_distance = config.max_hamming_distance + 1;
+  for (std::size_t j = 0; j < detections.size(); ++j) {
+    if (taken[j]) continue;
+    const Eigen::Vector2d y = detections[j].uv_px - prediction.uv_px;
+    const double r2 = y.squaredNorm();
+    if (r2 > max_r2) continue;
+    if (r2 > min_r2 && y.dot(S_inv * y) > window_chi2) continue;
+    const int distance = HammingDistance(descriptor, detections[j].descriptor);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = static_cast<int>(j);
+    }
+  }
+  return best;
+}
+
+void ApplyCorrection(const Eigen::VectorXd& dx, FilterState& state) {
+  NavState& nav = state.nav;
+  nav.p_WI += dx.segment<3>(kPos);
+  nav.q_WI = so3::BoxPlus(nav.q_WI, dx.segment<3>(kAtt)).normalized();
+  nav.v_I += dx.segment<3>(kVel);
+  nav.b_g += dx.segment<3>(kBg);
+  nav.b_a += dx.segment<3>(kBa);
+  for (int i = 0; i < state.max_features(); ++i) {
+    if (state.slots[i].active) state.slots[i].x += dx.segment<3>(FeatureIndex(i));
+  }
+}
+
+void ApplyPixelUpdate(int slot, const FeaturePrediction& prediction,
+                      const Eigen::Vector2d& measured_px, FilterState& state,
+                      UpdateWorkspace& w) {
+  Eigen::MatrixXd& P = state.covariance;
+  const int b = FeatureIndex(slot);
+  // H has two non-zero columns (the slot's bearing): U = P H^T = P(:, b:b+2) J^T.
+  w.U.noalias() = P.middleCols<2>(b) * prediction.d_bearing.transpose();
+  const Eigen::Matrix2d S = prediction.S;
+  const Eigen::Matrix2d S_inv = S.inverse();
+  w.K.noalias() = w.U * S_inv;
+  P.noalias() -= w.K * w.U.transpose();
+  P.noalias() -= w.U * w.K.transpose();
+  P.noalias() += (w.K * S) * w.K.transpose();
+  w.dx.noalias() = w.K * (measured_px - prediction.uv_px);
+  ApplyCorrection(w.dx, state);
+}
+
+}  // namespace dve::filter

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "estimator/core/measurements.h"
+#include "estimator/features/feature.h"
+#include "estimator/filter/filter_config.h"
+#include "estimator/filter/filter_state.h"
+
+/// The per-feature reprojection update of the robot-centric EKF (sequential 2-D updates as in
+/// ROVIO): predict the pixel and its covariance, search the descriptor inside the window that
+/// covariance defines, gate the innovation with chi-square, update in Joseph form.
+namespace dve::filter {
+
+/// Predicted pixel of one feature slot. Its Jacobian touches only the slot's bearing.
+struct FeaturePrediction {
+  bool valid = false;                               ///< in front of the camera
+  Eigen::Vector2d uv_px = Eigen::Vector2d::Zero();  ///< predicted pixel [px]
+  Eigen::Matrix2d d_bearing = Eigen::Matrix2d::Zero();  ///< d uv / d (alpha, beta) [px/rad]
+  Eigen::Matrix2d S = Eigen::Matrix2d::Zero();      ///< innovation covariance [px^2]
+};
+FeaturePrediction PredictFeature(const FilterState& state, int slot,
+                                 const CameraIntrinsics& intrinsics, double pixel_var);
+
+/// Index of the best unused detection inside the search window of `prediction`: within
+/// `search_sigma` in the Mahalanobis distance of S (but at least search_min_radius_px and at
+/// most search_max_radius_px away), smallest Hamming distance, at most max_hamming_distance;
+/// the lower index wins a tie. -1 if none.
+int SearchDetection(const FeaturePrediction& prediction, const Descriptor256& descriptor,
+                    const FeatureList& detections, const std::vector<bool>& taken,
+                    const FilterFeatureConfig& config);
+
+/// Squared Mahalanobis distance of an innovation [px] under S.
+double InnovationChi2(const FeaturePrediction& prediction, const Eigen::Vector2d& measured_px);
+
+/// EKF update of the whole state with the pixel of one slot, Joseph form
+///   P' = (I - K H) P (I - K H)^T + K R K^T,
+/// expanded with U = P H^T so that it costs O(n^2): P' = P - K U^T - U K^T + K S K^T.
+/// The caller symmetrises P once after the frame's updates.
+struct UpdateWorkspace {
+  Eigen::MatrixXd U, K;
+  Eigen::VectorXd dx;
+};
+void ApplyPixelUpdate(int slot, const FeaturePrediction& prediction,
+                      const Eigen::Vector2d& measured_px, FilterState& state,
+                      UpdateWorkspace& workspace);
+
+/// Adds an error-state correction dx to the nominal state (boxplus on the attitude).
+void ApplyCorrection(const Eigen::VectorXd& dx, FilterState& state);
+
+}  // namespace dve::filter
