@@ -50,6 +50,7 @@ void FilterDepthConfig::Validate() const {
   RequirePositive("baseline_m", baseline_m);
   RequirePositive("prior_inverse_depth", prior_inverse_depth);
   RequirePositive("prior_inverse_depth_sigma", prior_inverse_depth_sigma);
+  RequireAtLeast("median_max_relative_sigma", median_max_relative_sigma, 0.0);
 }
 
 void FilterInitConfig::Validate() const {

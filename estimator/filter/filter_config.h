@@ -95,6 +95,10 @@ struct FilterDepthConfig {
   double baseline_m = 0.05;              ///< D435 stereo baseline B [m]
   double prior_inverse_depth = 0.5;      ///< rho without depth [1/m] (ROVIO: d0 = 2 m)
   double prior_inverse_depth_sigma = 0.35;  ///< its sigma [1/m] (ROVIO: relative variance 0.5)
+  /// Without depth, use the median rho of the tracked features whose sigma_rho / rho is below
+  /// this (at least 3 of them), with sigma 0.71 rho (ROVIO's relative variance 0.5), instead of
+  /// the fixed prior; 0 disables.
+  double median_max_relative_sigma = 0.3;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -104,6 +108,7 @@ struct FilterDepthConfig {
     a.Field("baseline_m", baseline_m);
     a.Field("prior_inverse_depth", prior_inverse_depth);
     a.Field("prior_inverse_depth_sigma", prior_inverse_depth_sigma);
+    a.Field("median_max_relative_sigma", median_max_relative_sigma);
   }
   void Validate() const;
 };

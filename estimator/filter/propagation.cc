@@ -22,29 +22,42 @@ void PropagateMean(const ImuInterval& imu, const CameraMount& mount, double grav
   const Vector3d v_C = R_CI * (v + w.cross(mount.p_IC));
   const Vector3d w_C = R_CI * w;
 
+  // Half-step and full-step rotations of the interval.
+  const Matrix3d E_half = so3::Exp(0.5 * dt * w).toRotationMatrix();
+  const Matrix3d E_full = so3::Exp(dt * w).toRotationMatrix();
+  const Vector3d f_mid = E_half * f;  // specific force in the start frame, at mid-interval
+  const Vector3d X = v + dt * (f_mid + g_I);
+
   if (jacobians != nullptr) {
     auto& J = jacobians->nav;
-    const Matrix3d I3 = Matrix3d::Identity();
+    // d Exp(phi) a / d phi = -Exp(phi) [a]x Jr(phi): for f_mid (phi = dt w / 2) and for
+    // E_full^T X = Exp(-dt w) X (X held fixed).
+    const Matrix3d dfmid_dw = -E_half * so3::Hat(f) * so3::RightJacobian(0.5 * dt * w) * (0.5 * dt);
+    const Matrix3d Et = E_full.transpose();
+    const Matrix3d dvrot_dw = Et * so3::Hat(X) * so3::RightJacobian(-dt * w) * dt;
     J.setIdentity();
-    J.block<3, 3>(kPos, kAtt) = -dt * R * so3::Hat(v) - 0.5 * dt * dt * R * so3::Hat(f);
+    J.block<3, 3>(kPos, kAtt) = -dt * R * so3::Hat(v) - 0.5 * dt * dt * R * so3::Hat(f_mid);
     J.block<3, 3>(kPos, kVel) = dt * R;
-    J.block<3, 3>(kPos, kBa) = -0.5 * dt * dt * R;
-    J.block<3, 3>(kAtt, kAtt) = so3::Exp(w * dt).toRotationMatrix().transpose();
+    J.block<3, 3>(kPos, kBg) = -0.5 * dt * dt * R * dfmid_dw;
+    J.block<3, 3>(kPos, kBa) = -0.5 * dt * dt * R * E_half;
+    J.block<3, 3>(kAtt, kAtt) = Et;
     const Matrix3d att_d_w = dt * so3::RightJacobian(w * dt);
     J.block<3, 3>(kAtt, kBg) = -att_d_w;
-    J.block<3, 3>(kVel, kAtt) = dt * so3::Hat(g_I);
-    J.block<3, 3>(kVel, kVel) = I3 - dt * so3::Hat(w);
-    J.block<3, 3>(kVel, kBg) = -dt * so3::Hat(v);
-    J.block<3, 3>(kVel, kBa) = -dt * I3;
+    J.block<3, 3>(kVel, kAtt) = dt * Et * so3::Hat(g_I);
+    J.block<3, 3>(kVel, kVel) = Et;
+    const Matrix3d vel_d_w = dvrot_dw + dt * Et * dfmid_dw;
+    J.block<3, 3>(kVel, kBg) = -vel_d_w;
+    J.block<3, 3>(kVel, kBa) = -dt * Et * E_half;
 
     auto& Jw = jacobians->nav_d_w;
     Jw.setZero();
+    Jw.block<3, 3>(kPos, 0) = 0.5 * dt * dt * R * dfmid_dw;
     Jw.block<3, 3>(kAtt, 0) = att_d_w;
-    Jw.block<3, 3>(kVel, 0) = dt * so3::Hat(v);
+    Jw.block<3, 3>(kVel, 0) = vel_d_w;
     auto& Jf = jacobians->nav_d_f;
     Jf.setZero();
-    Jf.block<3, 3>(kPos, 0) = 0.5 * dt * dt * R;
-    Jf.block<3, 3>(kVel, 0) = dt * I3;
+    Jf.block<3, 3>(kPos, 0) = 0.5 * dt * dt * R * E_half;
+    Jf.block<3, 3>(kVel, 0) = dt * Et * E_half;
     jacobians->features.resize(state.slots.size());
   }
 
@@ -62,9 +75,9 @@ void PropagateMean(const ImuInterval& imu, const CameraMount& mount, double grav
     slot.x += dt * rate.rate;
   }
 
-  nav.p_WI += dt * (R * v) + 0.5 * dt * dt * (R * f + g_W);
+  nav.p_WI += dt * (R * v) + 0.5 * dt * dt * (R * f_mid + g_W);
   nav.q_WI = (nav.q_WI * so3::Exp(w * dt)).normalized();
-  nav.v_I = v + dt * (-w.cross(v) + f + g_I);
+  nav.v_I = E_full.transpose() * X;
 }
 
 void PropagateCovariance(const PropagationJacobians& jacobians, const FilterState& state,

@@ -9,11 +9,15 @@
 /// IMU propagation of the robot-centric EKF: one discrete step per IMU interval.
 ///
 /// With w = w_m - b_g and f = f_m - b_a held over the interval dt (the caller passes the mean of
-/// the two samples that bound it), the discrete model is
-///   p'   = p + dt R v + dt^2 / 2 (R f + g)
-///   R'   = R Exp(w dt)
-///   v'   = v + dt (-w x v + f + R^T g)
+/// the two samples that bound it), the discrete model integrates the world-frame velocity with
+/// the specific force rotated to mid-interval, then re-expresses it in the end frame:
+///   E(s) = Exp(s w dt),  f_mid = E(1/2) f
+///   p'   = p + dt R v + dt^2 / 2 (R f_mid + g)
+///   R'   = R E(1)
+///   v'   = E(1)^T (v + dt (f_mid + R^T g))
 ///   b'   = b
+/// (evaluating gravity and f at the start attitude instead would leave an error of about
+/// dt |w| g / 2, a few mm/s^2 at 0.1 rad/s, as large as the VN-100's noise).
 ///   x_i' = x_i + dt * FeatureDynamics(x_i, v_C, w_C)      (bearing.h)
 /// with v_C = R_CI (v + w x p_IC) and w_C = R_CI w, g = (0, 0, -gravity). The Jacobians below
 /// are those of this discrete map (exact, not a first-order approximation of it), so they agree

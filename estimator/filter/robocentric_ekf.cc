@@ -152,6 +152,24 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return detections[a].score > detections[b].score;
   });
+  // The depth-less prior: the median rho of well-converged tracked features, else the config's.
+  double prior_rho = dc.prior_inverse_depth, prior_rho_sigma = dc.prior_inverse_depth_sigma;
+  if (dc.median_max_relative_sigma > 0.0) {
+    std::vector<double> converged;
+    for (int i = 0; i < state_.max_features(); ++i) {
+      const FeatureSlot& s = state_.slots[i];
+      const double var = state_.covariance(FeatureIndex(i) + 2, FeatureIndex(i) + 2);
+      if (s.active && std::sqrt(var) < dc.median_max_relative_sigma * s.x[2]) {
+        converged.push_back(s.x[2]);
+      }
+    }
+    if (converged.size() >= 3) {
+      std::nth_element(converged.begin(), converged.begin() + converged.size() / 2,
+                       converged.end());
+      prior_rho = converged[converged.size() / 2];
+      prior_rho_sigma = std::sqrt(0.5) * prior_rho;
+    }
+  }
   const double min_d2 = fc.min_spacing_px * fc.min_spacing_px;
   const double pixel_var = fc.pixel_noise_px * fc.pixel_noise_px;
   std::size_t next_free = 0;
@@ -176,8 +194,8 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
       rho = mu_z / d.depth_m;
       rho_sigma = mu_z * dc.subpixel_px / (intrinsics.fx * dc.baseline_m);
     } else {
-      rho = dc.prior_inverse_depth;
-      rho_sigma = dc.prior_inverse_depth_sigma;
+      rho = prior_rho;
+      rho_sigma = prior_rho_sigma;
     }
     slot.active = true;
     slot.x = {bearing.angles[0], bearing.angles[1], rho};

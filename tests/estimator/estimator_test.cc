@@ -1,0 +1,183 @@
+// The estimator facade: body-frame output and its Jacobian, start from a given state or a
+// static period, input errors, the front-end interface, divergence reporting.
+#include "estimator/estimator.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "estimator/core/so3.h"
+#include "estimator/filter/update.h"
+#include "sim/random/random_stream.h"
+#include "tests/test_utilities/finite_difference.h"
+
+namespace dve {
+namespace {
+
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+using NavMatrix = Eigen::Matrix<double, kNavErrorDim, kNavErrorDim>;
+
+filter::NavState SomeNav() {
+  filter::NavState nav;
+  nav.p_WI = {0.5, -1.0, 2.0};
+  nav.q_WI = so3::FromRollPitchYaw(0.1, 0.2, -0.7);
+  nav.v_I = {0.3, 0.6, -0.2};
+  nav.b_g = {0.01, 0.02, -0.01};
+  nav.b_a = {0.1, 0.0, -0.1};
+  return nav;
+}
+
+VectorXd EstimateVector(const BodyEstimate& b, const filter::NavState& nav,
+                        const Eigen::Quaterniond& q_ref) {
+  VectorXd out(kNavErrorDim);
+  out << b.p_WB, so3::BoxMinus(b.q_WB, q_ref), b.v_WB_W, nav.b_g, nav.b_a;
+  return out;
+}
+
+TEST(EstimatorTest, BodyEstimateJacobianMatchesFiniteDifferences) {
+  // 1e-6 relative, as for every Jacobian (tests/estimator/filter/jacobian_test.cc).
+  const Eigen::Matrix3d R_IB = so3::FromRollPitchYaw(0.3, -0.2, 0.5).toRotationMatrix();
+  const Vector3d p_IB(0.1, -0.05, 0.2), w_m(0.4, -0.3, 0.8);
+  const filter::NavState nav = SomeNav();
+  const BodyEstimate nominal = BodyFromImu(nav, R_IB, p_IB, w_m);
+  const auto f = [&](const VectorXd& dx) -> VectorXd {
+    filter::FilterState s(0);
+    s.nav = nav;
+    filter::ApplyCorrection(dx, s);
+    return EstimateVector(BodyFromImu(s.nav, R_IB, p_IB, w_m), s.nav, nominal.q_WB);
+  };
+  const Eigen::MatrixXd numeric = testing::NumericJacobian(f, VectorXd::Zero(kNavErrorDim));
+  EXPECT_LT(testing::RelativeError(nominal.d_nav, numeric), 1e-6);
+}
+
+TEST(EstimatorTest, GivenStateComesBackUnchanged) {
+  FilterConfig config;
+  config.extrinsics.p_IB_m = {0.1, 0.0, -0.05};
+  config.extrinsics.rpy_IB_deg = {5.0, -3.0, 10.0};
+  Estimator estimator(config);
+  EXPECT_EQ(estimator.Estimate().status, EstimatorStatus::kUninitialized);
+  StateEstimate s;
+  s.t = 1000;
+  s.p_WB = {1, 2, 3};
+  s.q_WB = so3::FromRollPitchYaw(0.1, -0.1, 2.0);
+  s.v_WB_W = {0.5, -0.5, 0.1};
+  s.gyro_bias_I = {0.001, 0.002, 0.003};
+  s.accel_bias_I = {0.01, 0.02, 0.03};
+  NavMatrix L = NavMatrix::Identity() * 0.1;
+  for (int r = 1; r < kNavErrorDim; ++r) L(r, r - 1) = 0.02;
+  s.covariance = L * L.transpose();
+  estimator.InitializeFromState(s);
+  const StateEstimate e = estimator.Estimate();
+  EXPECT_EQ(e.status, EstimatorStatus::kTracking);
+  EXPECT_EQ(e.t, s.t);
+  // Round trip through the IMU frame and back: rounding only.
+  EXPECT_LT((e.p_WB - s.p_WB).norm(), 1e-12);
+  EXPECT_LT(so3::BoxMinus(e.q_WB, s.q_WB).norm(), 1e-12);
+  EXPECT_LT((e.v_WB_W - s.v_WB_W).norm(), 1e-12);
+  EXPECT_LT((e.covariance - s.covariance).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(EstimatorTest, StartsFromAStaticPeriod) {
+  // A tilted IMU at rest with a gyro bias, VN-100 noise at 200 Hz.
+  FilterConfig config;
+  Estimator estimator(config);
+  RandomStream random(5, "test/static");
+  const Eigen::Quaterniond q_WI = so3::FromRollPitchYaw(0.05, -0.08, 1.2);
+  const Vector3d bias(0.003, -0.002, 0.001);
+  const double dt = 0.005;
+  const double sigma_w = config.imu_noise.gyro_noise_density / std::sqrt(dt);
+  const double sigma_f = config.imu_noise.accel_noise_density / std::sqrt(dt);
+  for (int k = 0; k <= 200; ++k) {
+    ImuSample s;
+    s.t = k * PeriodNs(200.0);
+    s.w_WI_I = bias + sigma_w * Vector3d(random.Normal(), random.Normal(), random.Normal());
+    s.f_I = q_WI.inverse() * Vector3d(0, 0, 9.81) +
+            sigma_f * Vector3d(random.Normal(), random.Normal(), random.Normal());
+    EXPECT_EQ(estimator.status(), EstimatorStatus::kUninitialized) << k;
+    estimator.AddImu(s);
+  }
+  ASSERT_EQ(estimator.status(), EstimatorStatus::kTracking);
+  const StateEstimate e = estimator.Estimate();
+  EXPECT_EQ(e.t, SecondsToNs(1.0));
+  const Vector3d rpy = so3::ToRollPitchYaw(e.q_WB);
+  // Mean of 201 samples: sigma_f / sqrt(201) / g ~ 1e-4 rad; 1e-3 is ten sigmas.
+  EXPECT_NEAR(rpy[0], 0.05, 1e-3);
+  EXPECT_NEAR(rpy[1], -0.08, 1e-3);
+  EXPECT_NEAR(rpy[2], 0.0, 1e-12);  // yaw is defined as zero
+  // Gyro bias from the mean rate: sigma_w / sqrt(201) ~ 6e-5 rad/s; 5e-4 is eight sigmas.
+  EXPECT_LT((e.gyro_bias_I - bias).cwiseAbs().maxCoeff(), 5e-4);
+  EXPECT_LT(e.p_WB.norm(), 1e-12);
+}
+
+TEST(EstimatorTest, WaitsWhileMoving) {
+  Estimator estimator{FilterConfig{}};
+  for (int k = 0; k <= 400; ++k) {
+    ImuSample s;
+    s.t = k * PeriodNs(200.0);
+    s.w_WI_I = Vector3d(0.0, 0.0, 0.5 * std::sin(0.05 * k));  // turning back and forth
+    s.f_I = Vector3d(0, 0, 9.81);
+    estimator.AddImu(s);
+  }
+  EXPECT_EQ(estimator.status(), EstimatorStatus::kUninitialized);
+}
+
+TEST(EstimatorTest, RejectsBadInputWithClearErrors) {
+  using ::testing::HasSubstr;
+  Estimator estimator{FilterConfig{}};
+  ImuSample s;
+  s.t = 100;
+  s.f_I = {0, 0, 9.81};
+  estimator.AddImu(s);
+  s.t = 50;
+  EXPECT_THAT([&] { estimator.AddImu(s); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("older than")));
+  s.t = 200;
+  s.f_I.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THAT([&] { estimator.AddImu(s); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("non-finite")));
+  EXPECT_THAT([&] { estimator.AddRgbd(RgbdFrame{}); },
+              ::testing::ThrowsMessage<std::logic_error>(HasSubstr("no front end")));
+  FilterConfig bad;
+  bad.features.max_features = 0;
+  EXPECT_THAT([&] { Estimator e(bad); },
+              ::testing::ThrowsMessage<ConfigError>(HasSubstr("features.max_features")));
+}
+
+class FixedFrontEnd : public FrontEnd {
+ public:
+  explicit FixedFrontEnd(int* calls) : calls_(calls) {}
+  FeatureList Detect(const RgbdFrame& frame) override {
+    ++*calls_;
+    Feature f;
+    f.uv_px = {frame.intrinsics.cx, frame.intrinsics.cy};
+    f.modality = FeatureModality::kDepth;
+    f.depth_m = 2.0;
+    return {f};
+  }
+
+ private:
+  int* calls_;
+};
+
+TEST(EstimatorTest, RgbdFramesGoThroughTheFrontEnd) {
+  int calls = 0;
+  Estimator estimator(FilterConfig{}, std::make_unique<FixedFrontEnd>(&calls));
+  StateEstimate start;
+  start.covariance = NavMatrix::Identity() * 1e-4;
+  estimator.InitializeFromState(start);
+  RgbdFrame frame;
+  frame.t = 0;
+  const EstimatorUpdateReport report = estimator.AddRgbd(frame);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(report.frame.detected[FeatureModality::kDepth], 1);
+  EXPECT_EQ(report.frame.initialised[FeatureModality::kDepth], 1);
+  EXPECT_EQ(report.frame.depth_initialised, 1);
+  EXPECT_EQ(report.frame.tracked_after, 1);
+  // rho = 1 / 2 m on the optical axis.
+  EXPECT_DOUBLE_EQ(estimator.filter().state().slots[0].x[2], 0.5);
+}
+
+}  // namespace
+}  // namespace dve
