@@ -1,5 +1,7 @@
 #include "estimator/filter/propagation.h"
 
+#include <cmath>
+
 #include "estimator/core/so3.h"
 #include "estimator/filter/bearing.h"
 
@@ -120,10 +122,11 @@ void PropagateCovariance(const PropagationJacobians& jacobians, const FilterStat
   G.setZero(n, 3);
   G.topRows<kNavDim>() = jacobians.nav_d_w;
   for (int i = 0; i < state.max_features(); ++i) {
-    if (state.slots[i].active) G.middleRows<3>(FeatureIndex(i)) = jacobians.features[i].d_bg;
+    // d x_i' / d w_m = -d x_i' / d b_g, the same sign convention as nav_d_w.
+    if (state.slots[i].active) G.middleRows<3>(FeatureIndex(i)) = -jacobians.features[i].d_bg;
   }
-  const double gyro_var = noise.gyro_noise_density * noise.gyro_noise_density / dt;
-  P.noalias() += (gyro_var * G) * G.transpose();
+  G *= noise.gyro_noise_density / std::sqrt(dt);  // per-sample sigma of the gyro noise
+  P.noalias() += G * G.transpose();
   // Accel white noise reaches position and velocity only.
   const double accel_var = noise.accel_noise_density * noise.accel_noise_density / dt;
   P.topLeftCorner<kNavDim, kNavDim>().noalias() +=

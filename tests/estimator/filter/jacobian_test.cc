@@ -212,6 +212,40 @@ TEST(PropagationCovarianceTest, StructuredProductEqualsDenseProduct) {
   EXPECT_LT(RelativeError(c.state.covariance, expected), 1e-12);
 }
 
+TEST(PropagationCovarianceTest, ProcessNoiseIsTheDiscretisedKalibrModel) {
+  // P starts at zero, so after one step P = Q = G_w (sg^2 / dt) G_w^T + G_f (sa^2 / dt) G_f^T
+  // + the random walks times dt, with the noise inputs checked by NoiseInputs above.
+  PropagationCase c(0.005);
+  FilterConfig config;
+  config.features.bearing_random_walk = 1e-3;
+  config.features.inverse_depth_random_walk = 2e-3;
+  PropagationWorkspace w;
+  Propagate(c.imu, c.mount, config, c.state, w);
+  const auto& J = w.jacobians;
+  const double dt = c.imu.dt;
+  const auto& nz = config.imu_noise;
+  MatrixXd G_w = MatrixXd::Zero(c.dim(), 3), G_f = MatrixXd::Zero(c.dim(), 3);
+  G_w.topRows<kNavDim>() = J.nav_d_w;
+  G_f.topRows<kNavDim>() = J.nav_d_f;
+  for (int i = 0; i < 3; ++i) G_w.middleRows<3>(FeatureIndex(i)) = -J.features[i].d_bg;
+  MatrixXd Q = G_w * G_w.transpose() * (nz.gyro_noise_density * nz.gyro_noise_density / dt) +
+               G_f * G_f.transpose() * (nz.accel_noise_density * nz.accel_noise_density / dt);
+  for (int k = 0; k < 3; ++k) {
+    Q(kBg + k, kBg + k) += nz.gyro_bias_random_walk * nz.gyro_bias_random_walk * dt;
+    Q(kBa + k, kBa + k) += nz.accel_bias_random_walk * nz.accel_bias_random_walk * dt;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int r = FeatureIndex(i);
+    Q(r, r) += 1e-6 * dt;
+    Q(r + 1, r + 1) += 1e-6 * dt;
+    Q(r + 2, r + 2) += 4e-6 * dt;
+  }
+  // Entries are ~1e-10; compare relative to the largest one, rounding ~1e-15 of it.
+  const double scale = Q.cwiseAbs().maxCoeff();
+  EXPECT_LT((c.state.covariance - Q).cwiseAbs().maxCoeff() / scale, 1e-12);
+  EXPECT_EQ(c.state.covariance.bottomRightCorner(3, 3).cwiseAbs().maxCoeff(), 0.0);  // inactive
+}
+
 TEST(UpdateJacobianTest, PixelOfStateTouchesOnlyTheBearing) {
   PropagationCase c(0.005);
   c.state.covariance.setIdentity();
