@@ -44,7 +44,9 @@ TEST(EstimatorScenarioTest, EstimatesAGyroBiasOf0p01In20Seconds) {
               last.gyro_bias_I.x() - log.true_gyro_bias.x(),
               last.gyro_bias_I.y() - log.true_gyro_bias.y(),
               last.gyro_bias_I.z() - log.true_gyro_bias.z());
-  // The requirement, per axis.
+  // The requirement, per axis. The filter's own sigma after 20 s is ~4e-5 rad/s on x, y
+  // and ~2.7e-4 rad/s on z (about the vertical, seen only through the camera): 1e-3 is 3.8
+  // sigma there (10 other seeds: largest |error| 4.7e-4).
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(last.gyro_bias_I[k], log.true_gyro_bias[k], 1e-3);
 }
 
