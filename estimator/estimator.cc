@@ -173,7 +173,11 @@ EstimatorUpdateReport Estimator::AddFeatures(TimeNs t, const FeatureList& featur
                                   " ns is older than the filter time " + std::to_string(t_) +
                                   " ns");
     }
-    PropagateTo(t, last_imu_.w_WI_I, last_imu_.f_I);
+    if (has_last_imu_) {
+      PropagateTo(t, last_imu_.w_WI_I, last_imu_.f_I);
+    } else {
+      t_ = t;  // no IMU yet: nothing to predict with, the state is held
+    }
   }
   report.frame = ekf_.Update(t, features, intrinsics);
   report.status = status();

@@ -21,6 +21,11 @@ CameraMount MountFromConfig(const FilterExtrinsicsConfig& e) {
   return mount;
 }
 
+const FilterConfig& Validated(const FilterConfig& config) {
+  config.Validate();
+  return config;
+}
+
 bool InsideImage(const Eigen::Vector2d& uv, const CameraIntrinsics& k, double margin) {
   return uv.x() >= margin - 0.5 && uv.y() >= margin - 0.5 &&
          uv.x() <= k.width_px - 0.5 - margin && uv.y() <= k.height_px - 0.5 - margin;
@@ -29,7 +34,7 @@ bool InsideImage(const Eigen::Vector2d& uv, const CameraIntrinsics& k, double ma
 }  // namespace
 
 RobocentricEkf::RobocentricEkf(const FilterConfig& config)
-    : config_((config.Validate(), config)),
+    : config_(Validated(config)),
       mount_(MountFromConfig(config.extrinsics)),
       state_(config.features.max_features) {}
 

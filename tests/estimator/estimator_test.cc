@@ -175,8 +175,33 @@ TEST(EstimatorTest, RgbdFramesGoThroughTheFrontEnd) {
   EXPECT_EQ(report.frame.initialised[FeatureModality::kDepth], 1);
   EXPECT_EQ(report.frame.depth_initialised, 1);
   EXPECT_EQ(report.frame.tracked_after, 1);
-  // rho = 1 / 2 m on the optical axis.
-  EXPECT_DOUBLE_EQ(estimator.filter().state().slots[0].x[2], 0.5);
+  // rho = 1 / 2 m on the optical axis, with the D435 inverse-depth sigma s / (f B).
+  const filter::FilterState& state = estimator.filter().state();
+  EXPECT_DOUBLE_EQ(state.slots[0].x[2], 0.5);
+  const double sigma_rho = 0.08 / (frame.intrinsics.fx * 0.05);
+  EXPECT_NEAR(state.covariance(filter::FeatureIndex(0) + 2, filter::FeatureIndex(0) + 2),
+              sigma_rho * sigma_rho, 1e-15);
+}
+
+TEST(EstimatorTest, DropsAFeatureAfterRepeatedMisses) {
+  FilterConfig config;  // max_misses = 3
+  Estimator estimator(config);
+  StateEstimate start;
+  start.covariance = NavMatrix::Identity() * 1e-4;
+  estimator.InitializeFromState(start);
+  const CameraIntrinsics k;
+  Feature f;
+  f.uv_px = {100.0, 200.0};
+  estimator.AddFeatures(0, {f}, k);
+  ASSERT_EQ(estimator.filter().state().ActiveCount(), 1);
+  for (int miss = 1; miss <= 4; ++miss) {
+    const EstimatorUpdateReport r = estimator.AddFeatures(miss * 100'000'000, {}, k);
+    // Kept for max_misses frames without a match, dropped on the next one.
+    EXPECT_EQ(r.frame.tracked_after, miss <= 3 ? 1 : 0) << miss;
+    EXPECT_EQ(r.frame.lost, miss <= 3 ? 0 : 1) << miss;
+  }
+  // Its covariance rows are cleared with it.
+  EXPECT_EQ(estimator.filter().state().covariance.bottomRows(75).cwiseAbs().maxCoeff(), 0.0);
 }
 
 }  // namespace

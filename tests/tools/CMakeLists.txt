@@ -1,3 +1,6 @@
 dve_test(dve_cli_test dve_cli_test.cc LABELS unit)
 target_compile_definitions(dve_cli_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(dve_cli_test dve)
+dve_test(bench_filter_command_test bench_filter_command_test.cc LABELS component)
+target_compile_definitions(bench_filter_command_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(bench_filter_command_test dve)
