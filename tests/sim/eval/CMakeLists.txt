@@ -1,0 +1,6 @@
+dve_test(trajectory_test trajectory_test.cc LIBS dve_eval LABELS unit)
+dve_test(metrics_test metrics_test.cc LIBS dve_eval LABELS unit)
+dve_test(score_reference_test score_reference_test.cc LIBS dve_eval LABELS component)
+dve_test(gnuplot_test gnuplot_test.cc LIBS dve_eval LABELS unit)
+dve_test(nees_test nees_test.cc LIBS dve_eval dve_random LABELS unit)
+dve_test(html_report_test html_report_test.cc LIBS dve_eval LABELS unit)
