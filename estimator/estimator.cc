@@ -66,7 +66,7 @@ void Estimator::InitializeFromState(const StateEstimate& state) {
   nav.v_I = R_WI.transpose() * state.v_WB_W - (w_m - nav.b_g).cross(p_IB_);
   const NavMatrix J = BodyFromImu(nav, R_IB_, p_IB_, w_m).d_nav;
   const NavMatrix J_inv = J.inverse();
-  ekf_.Initialize(state.t, nav, J_inv * state.covariance * J_inv.transpose());
+  ekf_.Initialize(nav, J_inv * state.covariance * J_inv.transpose());
   t_ = state.t;
   static_window_.clear();
 }
@@ -153,7 +153,7 @@ void Estimator::TryStaticStart() {
   P.block<3, 3>(kBg, kBg) = sq(ic.gyro_bias_sigma) * Matrix3d::Identity();
   P.block<3, 3>(kBa, kBa) = sq(ic.accel_bias_sigma) * Matrix3d::Identity();
   t_ = static_window_.back().t;
-  ekf_.Initialize(t_, nav, P);
+  ekf_.Initialize(nav, P);
   static_window_.clear();
 }
 

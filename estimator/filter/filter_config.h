@@ -87,7 +87,8 @@ struct FilterFeatureConfig {
 
 /// Inverse-depth initialisation: from the registered D435 depth where it is valid, otherwise
 /// from a prior. The D435 depth noise sigma_z = z^2 s / (f B) makes the inverse-depth noise
-/// s / (f B) independent of z (research notes, section 4.1).
+/// s / (f B) independent of z (research notes, section 4.1); f is the colour camera's fx, the
+/// depth image being registered to it.
 struct FilterDepthConfig {
   double min_depth_m = 0.2;              ///< depths below are treated as missing [m]
   double max_depth_m = 6.0;              ///< depths above are treated as missing [m]

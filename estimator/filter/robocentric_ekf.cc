@@ -38,7 +38,7 @@ RobocentricEkf::RobocentricEkf(const FilterConfig& config)
       mount_(MountFromConfig(config.extrinsics)),
       state_(config.features.max_features) {}
 
-void RobocentricEkf::Initialize(TimeNs /*t*/, const NavState& nav,
+void RobocentricEkf::Initialize(const NavState& nav,
                                 const Eigen::Matrix<double, kNavDim, kNavDim>& nav_covariance) {
   state_ = FilterState(config_.features.max_features);
   state_.nav = nav;

@@ -21,9 +21,9 @@ class RobocentricEkf {
   /// Throws ConfigError if the config is invalid.
   explicit RobocentricEkf(const FilterConfig& config);
 
-  /// Starts (or restarts) the filter at time t with the nav state and its 15x15 covariance
-  /// (order of filter_state.h); no features.
-  void Initialize(TimeNs t, const NavState& nav,
+  /// Starts (or restarts) the filter with the nav state and its 15x15 covariance (order of
+  /// filter_state.h); no features. Time is kept by the caller.
+  void Initialize(const NavState& nav,
                   const Eigen::Matrix<double, kNavDim, kNavDim>& nav_covariance);
 
   /// One IMU interval ending at time t. No-op after divergence.

@@ -58,7 +58,7 @@ int RunFilterBench(int propagation_iterations, int update_iterations) {
   filter::NavState nav;
   Eigen::Matrix<double, filter::kNavDim, filter::kNavDim> P0 =
       Eigen::Matrix<double, filter::kNavDim, filter::kNavDim>::Identity() * 1e-4;
-  ekf.Initialize(0, nav, P0);
+  ekf.Initialize(nav, P0);
   const CameraIntrinsics intrinsics;
   RandomStream random(1, "bench/filter");
   const FeatureList scene = MakeScene(kFeatures, intrinsics, random);
