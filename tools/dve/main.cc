@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   AddBenchFlightCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
   AddScoreCommand(app, exit_code);
+  AddBenchFilterCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);
