@@ -1,0 +1,18 @@
+# The paper's front end: visual (ORB/Harris) and depth (Laplacian) score maps, the combined map
+# with adaptive selection, the modified BRAND descriptor and Hamming matching. Eigen + OpenCV.
+add_library(dve_features
+  features_config.cc
+  visual_score.cc
+  depth_score.cc
+  keypoint_selection.cc
+  brand_pattern.cc
+  brand_descriptor.cc
+  matching.cc
+  feature_extractor.cc)
+target_include_directories(dve_features PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dve_features PUBLIC dve_core opencv_core opencv_features2d
+                      PRIVATE opencv_imgproc)
+
+# Writes the stored sampling pattern (brand_pattern_table.inc is its output; see brand_pattern.h).
+add_executable(dve_generate_brand_pattern generate_brand_pattern.cc)
+target_link_libraries(dve_generate_brand_pattern PRIVATE dve_features)

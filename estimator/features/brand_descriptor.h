@@ -1,0 +1,71 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include "estimator/core/measurements.h"
+#include "estimator/features/brand_pattern.h"
+#include "estimator/features/feature.h"
+#include "estimator/features/features_config.h"
+
+/// The BRAND descriptor (Nascimento et al., IROS 2012) with the visual test of the paper's
+/// eq. 4. For each of the 256 pattern pairs (p1, p2), rotated by the keypoint orientation and
+/// scaled by the keypoint depth:
+///  - visual bit (eq. 4): max(0, mean9x9(p1) - I_DN) < max(0, mean9x9(p2) - I_DN); with
+///    visual_test "pixel" the original comparison I(p1) < I(p2) (eq. 3);
+///  - depth bit (BRAND): n1 . n2 <= cos(45 deg) and (P1 - P2) . (n1 - n2) < 0, with P the 3D
+///    points in C and n unit normals pointing toward the camera; 0 wherever depth or a normal is
+///    missing;
+///  - descriptor = visual OR depth.
+/// In the dark both means clip to 0, every visual bit is 0, and the descriptor degrades to the
+/// depth bits alone.
+///
+/// Orientation: BRAND took SURF's; here the keypoint angle is the direction of the sum of two
+/// centroid offsets over a disc of radius orientation_radius_px * scale:
+///  - the intensity centroid (Rosin; ORB's), weights max(0, I - I_DN);
+///  - the depth-offset centroid, weights clip(z - z_keypoint, +-orientation_max_depth_offset_m)
+///    normalised by the sum of their magnitudes, times orientation_depth_weight.
+/// Both offsets rotate with the image, so their sum does too. On a black image the intensity
+/// term is exactly 0 and the depth term alone orients the pattern (at a depth corner it points
+/// to the background); with neither (flat and black) the angle is 0.
+namespace dve {
+
+struct BrandResult {
+  Descriptor256 descriptor;   ///< visual OR depth
+  Descriptor256 visual_bits;  ///< the visual string alone
+  Descriptor256 depth_bits;   ///< the geometric string alone
+  double angle_rad = 0.0;     ///< orientation, image axes (x right, y down) [rad]
+  double scale = 1.0;         ///< pattern scale from the keypoint depth
+  double depth_m = 0.0;       ///< depth at the keypoint [m], 0 = none
+};
+
+class BrandExtractor {
+ public:
+  explicit BrandExtractor(const BrandConfig& config,
+                          const BrandPattern& pattern = StoredBrandPattern());
+
+  /// Prepares one frame: `gray` CV_8UC1 and `depth` CV_32FC1 [m] registered to it.
+  void SetFrame(const cv::Mat& gray, const cv::Mat& depth, const CameraIntrinsics& intrinsics);
+
+  /// Descriptor at pixel `uv_px` (rounded to the nearest pixel). Sample points outside the image
+  /// are clamped to its border.
+  BrandResult Describe(const Eigen::Vector2d& uv_px) const;
+
+ private:
+  double PatchIntensity(int u, int v) const;
+  bool PointAndNormal(int u, int v, Eigen::Vector3d& point, Eigen::Vector3d& normal) const;
+  double Orientation(int u, int v, double scale, double keypoint_depth_m) const;
+
+  BrandConfig config_;
+  BrandPattern pattern_;
+  double cos_normal_angle_ = 0.0;
+  bool patch_test_ = true;
+  cv::Mat gray_;
+  cv::Mat depth_;
+  cv::Mat integral_;        ///< CV_32SC1, (rows+1) x (cols+1)
+  cv::Mat smooth_depth_;    ///< box-smoothed depth [m], 0 where the box saw an invalid pixel
+  CameraIntrinsics intrinsics_;
+};
+
+}  // namespace dve

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "estimator/core/measurements.h"
+#include "estimator/features/brand_descriptor.h"
+#include "estimator/features/depth_score.h"
+#include "estimator/features/feature.h"
+#include "estimator/features/features_config.h"
+#include "estimator/features/keypoint_selection.h"
+#include "estimator/features/visual_score.h"
+
+/// The front end of the paper in one call: visual score map, depth score map, combined map and
+/// adaptive selection, then the modified BRAND descriptor of every selected keypoint.
+namespace dve {
+
+/// What one frame's detection looked like; data for reports, not errors.
+struct FrontEndReport {
+  int candidate_count = 0;   ///< pixels with C_s > 0 inside the border
+  double spacing_px = 0.0;   ///< spacing the adaptive selection settled on [px]
+  int visual_count = 0;      ///< selected features by modality
+  int depth_count = 0;
+  int multimodal_count = 0;
+  cv::Mat visual_score;      ///< V_s (CV_32FC1); kept only with keep_maps
+  cv::Mat depth_score;       ///< D_s
+  cv::Mat combined_score;    ///< C_s
+};
+
+class FeatureExtractor {
+ public:
+  explicit FeatureExtractor(const FeaturesConfig& config);
+
+  /// Detects and describes. `frame.color` CV_8UC3 (BGR) or CV_8UC1; `frame.depth` CV_32FC1 [m].
+  FeatureList Extract(const RgbdFrame& frame, FrontEndReport* report = nullptr,
+                      bool keep_maps = false);
+
+  /// Describes given pixel positions of a frame (no detection): evaluation at known
+  /// correspondences. Modality and score are left at their defaults.
+  FeatureList DescribeAt(const RgbdFrame& frame, const std::vector<Eigen::Vector2d>& uv_px);
+
+  const FeaturesConfig& config() const { return config_; }
+
+ private:
+  void PrepareFrame(const RgbdFrame& frame);
+
+  FeaturesConfig config_;
+  VisualScorer visual_;
+  BrandExtractor brand_;
+  cv::Mat gray_;
+};
+
+/// 8-bit grey of a BGR or grey image.
+cv::Mat ToGray(const cv::Mat& color);
+
+}  // namespace dve

@@ -1,0 +1,170 @@
+#pragma once
+
+#include <string>
+
+#include "estimator/core/config.h"
+
+/// Parameters of the multimodal front end (paper, "Feature Detection" and "Descriptor
+/// Extraction"). The paper gives the structure but not the values of lambda, gamma, s_sat and
+/// I_DN; the defaults below are this project's choices, each with its reason.
+namespace dve {
+
+/// Visual score map V_s: ORB (FAST corners on an image pyramid, Harris-scored) gated by the
+/// minimum Harris score lambda.
+struct VisualScoreConfig {
+  int max_keypoints = 500;       ///< ORB nfeatures: most keypoints ORB keeps before the gate
+  int pyramid_levels = 4;        ///< ORB nlevels
+  double pyramid_scale = 1.2;    ///< ORB scaleFactor between levels
+  int fast_threshold = 10;       ///< FAST intensity threshold [DN]; low so dark images still fire
+  int orb_edge_threshold = 31;   ///< ORB border without keypoints [px]
+  /// lambda: minimum Harris score (OpenCV ORB's normalised Harris response, k = 0.04, 7x7).
+  /// 1e-6 rejects the isolated noise corners of a dark frame (measured on dark renders, README).
+  double min_harris_score = 1e-6;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("max_keypoints", max_keypoints);
+    a.Field("pyramid_levels", pyramid_levels);
+    a.Field("pyramid_scale", pyramid_scale);
+    a.Field("fast_threshold", fast_threshold);
+    a.Field("orb_edge_threshold", orb_edge_threshold);
+    a.Field("min_harris_score", min_harris_score);
+  }
+  void Validate() const;
+};
+
+/// Depth score map D_s (eq. 1): Laplacian of the registered depth minus the summed D435 depth
+/// errors e(z) = z^2 * subpixel / (focal * baseline) of the neighbours used, clipped at 0, then
+/// non-maximum suppression and the 30-60 degree gradient-direction test.
+struct DepthScoreConfig {
+  int laplacian_neighbours = 4;     ///< 4 (cross) or 8 (3x3) neighbours in the Laplacian
+  double stereo_focal_px = 384.2;   ///< focal length of the D435 depth imager (640x480) [px]
+  double stereo_baseline_m = 0.05;  ///< D435 stereo baseline [m]
+  double stereo_subpixel_px = 0.08; ///< RMS disparity error [px] (Intel's recommended figure)
+  int nms_radius_px = 2;            ///< a keypoint is the maximum of its (2r+1)^2 window
+  double min_gradient_angle_deg = 30.0;  ///< gradient direction folded into [0, 90] deg ...
+  double max_gradient_angle_deg = 60.0;  ///< ... must lie in [min, max]: corners, not edges
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("laplacian_neighbours", laplacian_neighbours);
+    a.Field("stereo_focal_px", stereo_focal_px);
+    a.Field("stereo_baseline_m", stereo_baseline_m);
+    a.Field("stereo_subpixel_px", stereo_subpixel_px);
+    a.Field("nms_radius_px", nms_radius_px);
+    a.Field("min_gradient_angle_deg", min_gradient_angle_deg);
+    a.Field("max_gradient_angle_deg", max_gradient_angle_deg);
+  }
+  void Validate() const;
+
+  /// D435 RMS depth error at depth z [m], in metres.
+  double DepthError(double z_m) const {
+    return z_m * z_m * stereo_subpixel_px / (stereo_focal_px * stereo_baseline_m);
+  }
+};
+
+/// Combined map (eq. 2) C_s = min(gamma V_s + (1 - gamma) D_s, s_sat) and the selection of the
+/// best keypoints under an adaptive minimum spacing.
+struct SelectionConfig {
+  double gamma = 0.5;          ///< weight of the visual map (1 visual only, 0 depth only)
+  /// s_sat: saturation of C_s. Below max(gamma, 1 - gamma) it caps the strongest single-modality
+  /// points so that multimodal points and weaker points of the other modality rank with them.
+  double s_sat = 0.4;
+  int target_count = 100;      ///< number of keypoints the spacing adapts toward
+  double min_spacing_px = 4.0;   ///< smallest allowed distance between keypoints [px]
+  double max_spacing_px = 80.0;  ///< largest distance tried [px]
+  int border_px = 32;          ///< no keypoint closer to the image border [px] (descriptor support)
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("gamma", gamma);
+    a.Field("s_sat", s_sat);
+    a.Field("target_count", target_count);
+    a.Field("min_spacing_px", min_spacing_px);
+    a.Field("max_spacing_px", max_spacing_px);
+    a.Field("border_px", border_px);
+  }
+  void Validate() const;
+};
+
+/// The BRAND descriptor with the paper's modified visual test (eq. 4).
+struct BrandConfig {
+  /// "patch_mean_dark_noise": eq. 4, 9x9 means minus I_DN clipped at 0 (the paper's);
+  /// "pixel": eq. 3, the direct intensity comparison of original BRAND as the paper states it.
+  std::string visual_test = "patch_mean_dark_noise";
+  int patch_half_size_px = 4;         ///< 4 gives the paper's 9x9 patches
+  double dark_noise_intensity = 3.0;  ///< I_DN [DN, 8 bit]; measure it on dark frames (README)
+  double normal_angle_deg = 45.0;     ///< depth bit needs n1 . n2 <= cos(this)
+  int depth_smoothing_half_size_px = 2;  ///< box smoothing of depth before normals [px]
+  int normal_step_px = 3;             ///< normals from central differences over +-step [px]
+  /// Pattern scale from the keypoint depth d [m] (BRAND):
+  /// s = max(scale_min, (scale_offset - scale_slope_per_m * max(scale_depth_floor_m, d)) / scale_divisor).
+  double scale_min = 0.2;
+  double scale_offset = 3.8;
+  double scale_slope_per_m = 0.4;
+  double scale_depth_floor_m = 2.0;
+  double scale_divisor = 3.0;
+  /// Orientation (see brand_descriptor.h): radius of the disc over which the intensity centroid
+  /// and the depth-offset centroid are taken [px], and the weight of the depth one.
+  int orientation_radius_px = 15;
+  double orientation_depth_weight = 1.0;
+  double orientation_max_depth_offset_m = 0.5;  ///< depth offsets are clipped to +- this [m]
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("visual_test", visual_test);
+    a.Field("patch_half_size_px", patch_half_size_px);
+    a.Field("dark_noise_intensity", dark_noise_intensity);
+    a.Field("normal_angle_deg", normal_angle_deg);
+    a.Field("depth_smoothing_half_size_px", depth_smoothing_half_size_px);
+    a.Field("normal_step_px", normal_step_px);
+    a.Field("scale_min", scale_min);
+    a.Field("scale_offset", scale_offset);
+    a.Field("scale_slope_per_m", scale_slope_per_m);
+    a.Field("scale_depth_floor_m", scale_depth_floor_m);
+    a.Field("scale_divisor", scale_divisor);
+    a.Field("orientation_radius_px", orientation_radius_px);
+    a.Field("orientation_depth_weight", orientation_depth_weight);
+    a.Field("orientation_max_depth_offset_m", orientation_max_depth_offset_m);
+  }
+  void Validate() const;
+
+  /// Pattern scale at keypoint depth d [m]; d <= 0 (no depth) counts as near (scale 1 branch).
+  double PatternScale(double depth_m) const;
+};
+
+/// Hamming matching.
+struct MatchConfig {
+  int max_distance = 80;  ///< largest accepted Hamming distance [bits of 256]
+  /// Lowe-style ratio: accept only if best < ratio * second best; 1 turns the test off.
+  double ratio = 1.0;
+  bool cross_check = false;  ///< keep only mutual nearest neighbours
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("max_distance", max_distance);
+    a.Field("ratio", ratio);
+    a.Field("cross_check", cross_check);
+  }
+  void Validate() const;
+};
+
+struct FeaturesConfig {
+  VisualScoreConfig visual;
+  DepthScoreConfig depth;
+  SelectionConfig selection;
+  BrandConfig brand;
+  MatchConfig match;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("visual", visual);
+    a.Field("depth", depth);
+    a.Field("selection", selection);
+    a.Field("brand", brand);
+    a.Field("match", match);
+  }
+  void Validate() const;
+};
+
+}  // namespace dve

@@ -1,0 +1,1 @@
+dve_test(depth_score_test depth_score_test.cc LIBS dve_features LABELS unit)
