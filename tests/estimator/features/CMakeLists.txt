@@ -1,1 +1,3 @@
 dve_test(depth_score_test depth_score_test.cc LIBS dve_features LABELS unit)
+dve_test(brand_descriptor_test brand_descriptor_test.cc LIBS dve_features LABELS unit)
+target_link_libraries(brand_descriptor_test PRIVATE opencv_imgproc)
