@@ -2,7 +2,7 @@
 # YAML loading and writing of them: the only place yaml-cpp is used.
 add_library(dve_scenario_config scenario_config.cc)
 target_include_directories(dve_scenario_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dve_scenario_config PUBLIC dve_core)
+target_link_libraries(dve_scenario_config PUBLIC dve_core dve_features)
 
 add_library(dve_scenario yaml_archive.cc scenario_yaml.cc)
 target_link_libraries(dve_scenario PUBLIC dve_scenario_config PRIVATE yaml-cpp)

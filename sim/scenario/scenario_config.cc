@@ -53,6 +53,7 @@ void Scenario::Validate() const {
   RequireInRange("duration_s", duration_s, 1e-3, 1e6);
   ValidateNested("rates", rates);
   ValidateNested("sensors", sensors);
+  ValidateNested("estimator", estimator);
 }
 
 }  // namespace dve

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "estimator/core/config.h"
+#include "estimator/estimator_config.h"
 #include "sim/scenario/imu_config.h"
 #include "sim/scenario/rates_config.h"
 
@@ -29,6 +30,7 @@ struct Scenario {
   double duration_s = 30.0;      ///< simulated time [s]
   RatesConfig rates;
   SensorsConfig sensors;
+  EstimatorConfig estimator;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -38,6 +40,7 @@ struct Scenario {
     a.Field("duration_s", duration_s);
     a.Field("rates", rates);
     a.Field("sensors", sensors);
+    a.Field("estimator", estimator);
   }
   void Validate() const;
 };

@@ -1,3 +1,5 @@
 dve_test(depth_score_test depth_score_test.cc LIBS dve_features LABELS unit)
 dve_test(brand_descriptor_test brand_descriptor_test.cc LIBS dve_features LABELS unit)
 target_link_libraries(brand_descriptor_test PRIVATE opencv_imgproc)
+dve_test(keypoint_selection_test keypoint_selection_test.cc LIBS dve_features LABELS unit)
+dve_test(matching_test matching_test.cc LIBS dve_features LABELS unit)
