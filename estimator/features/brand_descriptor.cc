@@ -22,6 +22,8 @@ void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
   gray_ = gray;
   depth_ = depth;
   intrinsics_ = intrinsics;
+  inv_fx_ = 1.0 / intrinsics.fx;
+  inv_fy_ = 1.0 / intrinsics.fy;
   if (patch_test_) cv::integral(gray, integral_, CV_32S);
 
   const int h = config_.depth_smoothing_half_size_px;
@@ -29,22 +31,14 @@ void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
     smooth_depth_ = depth;
     return;
   }
-  // Normalised box smoothing that refuses to mix in invalid pixels: a box with any invalid
-  // pixel gives 0 (invalid), so normals never lean toward the 0 of a hole.
+  // Box smoothing that refuses to mix in invalid pixels: a box that holds any invalid pixel
+  // gives 0 (invalid), so normals never lean toward the 0 of a hole. Beyond the image border
+  // the edge pixels are repeated.
   const cv::Size box(2 * h + 1, 2 * h + 1);
-  cv::Mat valid, depth_sum, valid_count;
-  cv::compare(depth, 0.0, valid, cv::CMP_GT);
-  valid.convertTo(valid, CV_32F, 1.0 / 255.0);
-  cv::boxFilter(depth, depth_sum, CV_32F, box, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
-  cv::boxFilter(valid, valid_count, CV_32F, box, cv::Point(-1, -1), false, cv::BORDER_CONSTANT);
-  const float full = static_cast<float>(box.area()) - 0.5f;
-  smooth_depth_.create(depth.size(), CV_32FC1);
-  for (int v = 0; v < depth.rows; ++v) {
-    const float* s = depth_sum.ptr<float>(v);
-    const float* c = valid_count.ptr<float>(v);
-    float* out = smooth_depth_.ptr<float>(v);
-    for (int u = 0; u < depth.cols; ++u) out[u] = c[u] > full ? s[u] / c[u] : 0.0f;
-  }
+  cv::compare(depth, 0.0, invalid_, cv::CMP_LE);
+  cv::dilate(invalid_, invalid_near_, cv::getStructuringElement(cv::MORPH_RECT, box));
+  cv::boxFilter(depth, smooth_depth_, CV_32F, box, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+  smooth_depth_.setTo(0.0f, invalid_near_);
 }
 
 double BrandExtractor::PatchIntensity(int u, int v) const {
@@ -64,19 +58,22 @@ bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,
   if (u - k < 0 || v - k < 0 || u + k >= smooth_depth_.cols || v + k >= smooth_depth_.rows) {
     return false;
   }
-  const auto at = [&](int uu, int vv) { return smooth_depth_.at<float>(vv, uu); };
-  const float z = at(u, v), zl = at(u - k, v), zr = at(u + k, v), zu = at(u, v - k),
-              zd = at(u, v + k);
-  if (!(z > 0.0f && zl > 0.0f && zr > 0.0f && zu > 0.0f && zd > 0.0f)) return false;
-  point = intrinsics_.Unproject(u, v, z);
-  const Eigen::Vector3d along_u =
-      intrinsics_.Unproject(u + k, v, zr) - intrinsics_.Unproject(u - k, v, zl);
-  const Eigen::Vector3d along_v =
-      intrinsics_.Unproject(u, v + k, zd) - intrinsics_.Unproject(u, v - k, zu);
+  const float* row = smooth_depth_.ptr<float>(v);
+  const double z = row[u], zl = row[u - k], zr = row[u + k];
+  const double zu = smooth_depth_.ptr<float>(v - k)[u], zd = smooth_depth_.ptr<float>(v + k)[u];
+  if (!(z > 0.0 && zl > 0.0 && zr > 0.0 && zu > 0.0 && zd > 0.0)) return false;
+  // Back-projection x = (u - cx) z / fx, y = (v - cy) z / fy, written out: this runs 512 times
+  // per keypoint.
+  const double xu = (u - intrinsics_.cx) * inv_fx_, yv = (v - intrinsics_.cy) * inv_fy_;
+  const double xl = (u - k - intrinsics_.cx) * inv_fx_, xr = (u + k - intrinsics_.cx) * inv_fx_;
+  const double yu = (v - k - intrinsics_.cy) * inv_fy_, yd = (v + k - intrinsics_.cy) * inv_fy_;
+  point = Eigen::Vector3d(xu * z, yv * z, z);
+  const Eigen::Vector3d along_u(xr * zr - xl * zl, yv * (zr - zl), zr - zl);
+  const Eigen::Vector3d along_v(xu * (zd - zu), yd * zd - yu * zu, zd - zu);
   normal = along_u.cross(along_v);
-  const double norm = normal.norm();
-  if (!(norm > 0.0)) return false;
-  normal /= norm;
+  const double norm_sq = normal.squaredNorm();
+  if (!(norm_sq > 0.0)) return false;
+  normal /= std::sqrt(norm_sq);
   if (normal.dot(point) > 0.0) normal = -normal;  // toward the camera
   return true;
 }
@@ -129,10 +126,13 @@ BrandResult BrandExtractor::Describe(const Eigen::Vector2d& uv_px) const {
   out.depth_m = z > 0.0f ? z : 0.0;
   out.scale = config_.PatternScale(out.depth_m);
   out.angle_rad = Orientation(u, v, out.scale, out.depth_m);
+
   const double c = std::cos(out.angle_rad) * out.scale, s = std::sin(out.angle_rad) * out.scale;
+  // Round to nearest (BRAND truncated, research notes 1.3); floor(x + 0.5) inlines, lround
+  // is a library call.
   const auto sample = [&](int x, int y, int& su, int& sv) {
-    su = std::clamp(u + static_cast<int>(std::lround(c * x - s * y)), 0, cols - 1);
-    sv = std::clamp(v + static_cast<int>(std::lround(s * x + c * y)), 0, rows - 1);
+    su = std::clamp(u + static_cast<int>(std::floor(c * x - s * y + 0.5)), 0, cols - 1);
+    sv = std::clamp(v + static_cast<int>(std::floor(s * x + c * y + 0.5)), 0, rows - 1);
   };
   for (int i = 0; i < kBrandPairCount; ++i) {
     const BrandPair& pair = pattern_[i];

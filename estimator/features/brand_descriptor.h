@@ -65,7 +65,9 @@ class BrandExtractor {
   cv::Mat depth_;
   cv::Mat integral_;        ///< CV_32SC1, (rows+1) x (cols+1)
   cv::Mat smooth_depth_;    ///< box-smoothed depth [m], 0 where the box saw an invalid pixel
+  cv::Mat invalid_, invalid_near_;  ///< scratch masks, kept to reuse their memory
   CameraIntrinsics intrinsics_;
+  double inv_fx_ = 0.0, inv_fy_ = 0.0;  ///< 1 / focal lengths [1/px]
 };
 
 }  // namespace dve

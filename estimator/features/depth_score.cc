@@ -35,49 +35,60 @@ bool FoldedGradientAngleDeg(const cv::Mat& depth, int u, int v, double& angle_de
 }  // namespace
 
 DepthScores ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& config) {
+  DepthScores out;
+  ComputeDepthScores(depth, config, out);
+  return out;
+}
+
+void ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& config, DepthScores& out) {
   DVE_DEMAND(depth.type() == CV_32FC1);
   const int rows = depth.rows, cols = depth.cols;
-  DepthScores out;
-  out.laplacian = cv::Mat::zeros(depth.size(), CV_32FC1);
-  out.clipped = cv::Mat::zeros(depth.size(), CV_32FC1);
-  out.score = cv::Mat::zeros(depth.size(), CV_32FC1);
-  if (rows < 3 || cols < 3) return out;
+  for (cv::Mat* image : {&out.laplacian, &out.clipped, &out.score}) {
+    image->create(depth.size(), CV_32FC1);
+  }
+  out.score.setTo(0.0f);
+  if (rows < 3 || cols < 3) {
+    out.laplacian.setTo(0.0f);
+    out.clipped.setTo(0.0f);
+    return;
+  }
+  // The loop below writes every interior pixel; the one-pixel frame scores 0.
+  for (cv::Mat* image : {&out.laplacian, &out.clipped}) {
+    image->row(0).setTo(0.0f);
+    image->row(rows - 1).setTo(0.0f);
+    image->col(0).setTo(0.0f);
+    image->col(cols - 1).setTo(0.0f);
+  }
 
-  static constexpr int kCross[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
-  static constexpr int kSquare[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0},
-                                        {1, 0},   {-1, 1}, {0, 1},  {1, 1}};
-  const int n = config.laplacian_neighbours;
-  const int(*offsets)[2] = n == 4 ? kCross : kSquare;
+  const bool square = config.laplacian_neighbours == 8;
+  const float n = static_cast<float>(config.laplacian_neighbours);
   // e(z) = k z^2 with k = subpixel / (focal * baseline).
-  const double k = config.DepthError(1.0);
+  const float k = static_cast<float>(config.DepthError(1.0));
 
   std::vector<Candidate> positive;
   for (int v = 1; v < rows - 1; ++v) {
-    const float* centre_row = depth.ptr<float>(v);
+    const float* up = depth.ptr<float>(v - 1);
+    const float* mid = depth.ptr<float>(v);
+    const float* down = depth.ptr<float>(v + 1);
     float* lap_row = out.laplacian.ptr<float>(v);
     float* clip_row = out.clipped.ptr<float>(v);
     for (int u = 1; u < cols - 1; ++u) {
-      const double z = centre_row[u];
-      if (!(z > 0.0)) continue;
-      double sum = 0.0, sum_sq = 0.0;
-      bool valid = true;
-      for (int i = 0; i < n; ++i) {
-        const double zi = depth.ptr<float>(v + offsets[i][1])[u + offsets[i][0]];
-        if (!(zi > 0.0)) {
-          valid = false;
-          break;
-        }
-        sum += zi;
-        sum_sq += zi * zi;
+      const float z = mid[u];
+      const float zl = mid[u - 1], zr = mid[u + 1], zu = up[u], zd = down[u];
+      float sum = zl + zr + zu + zd;
+      float sum_sq = zl * zl + zr * zr + zu * zu + zd * zd;
+      bool valid = z > 0.0f && zl > 0.0f && zr > 0.0f && zu > 0.0f && zd > 0.0f;
+      if (square) {
+        const float a = up[u - 1], b = up[u + 1], c = down[u - 1], d = down[u + 1];
+        sum += a + b + c + d;
+        sum_sq += a * a + b * b + c * c + d * d;
+        valid = valid && a > 0.0f && b > 0.0f && c > 0.0f && d > 0.0f;
       }
-      if (!valid) continue;
-      const double laplacian = sum - n * z;
-      lap_row[u] = static_cast<float>(laplacian);
-      const double score = laplacian - k * sum_sq;
-      if (score > 0.0) {
-        clip_row[u] = static_cast<float>(score);
-        positive.push_back({u, v, static_cast<float>(score)});
-      }
+      const float laplacian = valid ? sum - n * z : 0.0f;
+      const float score = valid ? laplacian - k * sum_sq : 0.0f;
+      lap_row[u] = laplacian;
+      clip_row[u] = score > 0.0f ? score : 0.0f;
+      if (score > 0.0f) positive.push_back({u, v, score});
     }
   }
 
@@ -112,7 +123,6 @@ DepthScores ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& con
     best = std::max(best, c.value);
   }
   for (const Candidate& c : kept) out.score.at<float>(c.v, c.u) = c.value / best;
-  return out;
 }
 
 }  // namespace dve

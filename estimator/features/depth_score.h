@@ -25,4 +25,8 @@ struct DepthScores {
 /// pixel scores 0.
 DepthScores ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& config);
 
+/// The same, writing into `out`, whose images are reused when they already have the right size
+/// (a front end calls this every frame; fresh 1 MB images cost page faults each time).
+void ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& config, DepthScores& out);
+
 }  // namespace dve

@@ -22,7 +22,12 @@ FeatureExtractor::FeatureExtractor(const FeaturesConfig& config)
 void FeatureExtractor::PrepareFrame(const RgbdFrame& frame) {
   DVE_DEMAND(frame.depth.type() == CV_32FC1);
   DVE_DEMAND(frame.color.size() == frame.depth.size());
-  gray_ = ToGray(frame.color);
+  DVE_DEMAND(frame.color.type() == CV_8UC3 || frame.color.type() == CV_8UC1);
+  if (frame.color.type() == CV_8UC3) {
+    cv::cvtColor(frame.color, gray_, cv::COLOR_BGR2GRAY);  // reuses gray_ between frames
+  } else {
+    gray_ = frame.color;
+  }
   brand_.SetFrame(gray_, frame.depth, frame.intrinsics);
 }
 
@@ -31,11 +36,13 @@ FeatureList FeatureExtractor::Extract(const RgbdFrame& frame, FrontEndReport* re
   PrepareFrame(frame);
   const SelectionConfig& sel = config_.selection;
   // A modality with zero weight contributes nothing to C_s, so its map is not computed.
-  cv::Mat visual = sel.gamma > 0.0 ? visual_.ScoreMap(gray_)
-                                   : cv::Mat::zeros(gray_.size(), CV_32FC1);
-  cv::Mat depth = sel.gamma < 1.0 ? ComputeDepthScores(frame.depth, config_.depth).score
-                                  : cv::Mat::zeros(gray_.size(), CV_32FC1);
-  cv::Mat combined = CombineScoreMaps(visual, depth, sel.gamma, sel.s_sat);
+  if (no_score_.size() != gray_.size()) no_score_ = cv::Mat::zeros(gray_.size(), CV_32FC1);
+  if (sel.gamma > 0.0) visual_.ScoreMap(gray_, visual_score_);
+  if (sel.gamma < 1.0) ComputeDepthScores(frame.depth, config_.depth, depth_scores_);
+  const cv::Mat& visual = sel.gamma > 0.0 ? visual_score_ : no_score_;
+  const cv::Mat& depth = sel.gamma < 1.0 ? depth_scores_.score : no_score_;
+  CombineScoreMaps(visual, depth, sel.gamma, sel.s_sat, combined_score_);
+  const cv::Mat& combined = combined_score_;
   const Selection selection = SelectKeypoints(combined, visual, depth, sel);
 
   FeatureList features;
@@ -60,9 +67,9 @@ FeatureList FeatureExtractor::Extract(const RgbdFrame& frame, FrontEndReport* re
       report->multimodal_count += f.modality == FeatureModality::kMultimodal;
     }
     if (keep_maps) {
-      report->visual_score = visual;
-      report->depth_score = depth;
-      report->combined_score = combined;
+      report->visual_score = visual.clone();
+      report->depth_score = depth.clone();
+      report->combined_score = combined.clone();
     }
   }
   return features;

@@ -48,6 +48,9 @@ class FeatureExtractor {
   VisualScorer visual_;
   BrandExtractor brand_;
   cv::Mat gray_;
+  // Per-frame images, kept between frames to reuse their memory.
+  cv::Mat visual_score_, combined_score_, no_score_;
+  DepthScores depth_scores_;
 };
 
 /// 8-bit grey of a BGR or grey image.

@@ -13,7 +13,10 @@ namespace dve {
 /// minimum Harris score lambda.
 struct VisualScoreConfig {
   int max_keypoints = 500;       ///< ORB nfeatures: most keypoints ORB keeps before the gate
-  int pyramid_levels = 4;        ///< ORB nlevels
+  /// ORB nlevels. 1 by default: each further level costs about as much as the whole rest of the
+  /// front end (`dve bench features`), and the filter matches consecutive frames 0.1 s apart,
+  /// where scale changes little. Raise it for scale invariance.
+  int pyramid_levels = 1;
   double pyramid_scale = 1.2;    ///< ORB scaleFactor between levels
   int fast_threshold = 10;       ///< FAST intensity threshold [DN]; low so dark images still fire
   int orb_edge_threshold = 31;   ///< ORB border without keypoints [px]

@@ -57,12 +57,17 @@ class SpacedSelector {
 }  // namespace
 
 cv::Mat CombineScoreMaps(const cv::Mat& visual, const cv::Mat& depth, double gamma, double s_sat) {
+  cv::Mat combined;
+  CombineScoreMaps(visual, depth, gamma, s_sat, combined);
+  return combined;
+}
+
+void CombineScoreMaps(const cv::Mat& visual, const cv::Mat& depth, double gamma, double s_sat,
+                      cv::Mat& combined) {
   DVE_DEMAND(visual.type() == CV_32FC1 && depth.type() == CV_32FC1);
   DVE_DEMAND(visual.size() == depth.size());
-  cv::Mat combined;
   cv::addWeighted(visual, gamma, depth, 1.0 - gamma, 0.0, combined);
   cv::min(combined, s_sat, combined);
-  return combined;
 }
 
 Selection SelectKeypoints(const cv::Mat& combined, const cv::Mat& visual, const cv::Mat& depth,

@@ -11,6 +11,8 @@ namespace dve {
 
 /// C_s = min(gamma V_s + (1 - gamma) D_s, s_sat), per pixel. All maps CV_32FC1, same size.
 cv::Mat CombineScoreMaps(const cv::Mat& visual, const cv::Mat& depth, double gamma, double s_sat);
+void CombineScoreMaps(const cv::Mat& visual, const cv::Mat& depth, double gamma, double s_sat,
+                      cv::Mat& combined);
 
 struct SelectedKeypoint {
   int u = 0, v = 0;      ///< pixel [px]

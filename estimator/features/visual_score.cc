@@ -16,15 +16,22 @@ VisualScorer::VisualScorer(const VisualScoreConfig& config) : config_(config) {
 }
 
 cv::Mat VisualScorer::ScoreMap(const cv::Mat& gray) const {
+  cv::Mat map;
+  ScoreMap(gray, map);
+  return map;
+}
+
+void VisualScorer::ScoreMap(const cv::Mat& gray, cv::Mat& map) const {
   DVE_DEMAND(gray.type() == CV_8UC1);
-  cv::Mat map = cv::Mat::zeros(gray.size(), CV_32FC1);
+  map.create(gray.size(), CV_32FC1);
+  map.setTo(0.0f);
   std::vector<cv::KeyPoint> keypoints;
   orb_->detect(gray, keypoints);
   float best = 0.0f;
   for (const cv::KeyPoint& k : keypoints) {
     if (k.response >= config_.min_harris_score) best = std::max(best, k.response);
   }
-  if (best <= 0.0f) return map;
+  if (best <= 0.0f) return;
   for (const cv::KeyPoint& k : keypoints) {
     if (k.response < config_.min_harris_score) continue;
     const int u = std::clamp(static_cast<int>(std::lround(k.pt.x)), 0, gray.cols - 1);
@@ -32,7 +39,6 @@ cv::Mat VisualScorer::ScoreMap(const cv::Mat& gray) const {
     float& cell = map.at<float>(v, u);
     cell = std::max(cell, k.response / best);
   }
-  return map;
 }
 
 }  // namespace dve

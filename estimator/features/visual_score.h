@@ -16,6 +16,8 @@ class VisualScorer {
 
   /// `gray`: CV_8UC1. Returns a CV_32FC1 map of the same size with values in [0, 1].
   cv::Mat ScoreMap(const cv::Mat& gray) const;
+  /// The same into `map` (reused when it has the right size).
+  void ScoreMap(const cv::Mat& gray, cv::Mat& map) const;
 
  private:
   VisualScoreConfig config_;

@@ -9,7 +9,7 @@
 #include "estimator/features/brand_pattern.h"
 #include "estimator/features/feature_extractor.h"
 #include "estimator/features/matching.h"
-#include "tests/estimator/features/synthetic_rgbd.h"
+#include "tools/dve/synthetic_rgbd.h"
 
 namespace dve {
 namespace {

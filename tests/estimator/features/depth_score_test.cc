@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "estimator/features/feature_extractor.h"
-#include "tests/estimator/features/synthetic_rgbd.h"
+#include "tools/dve/synthetic_rgbd.h"
 
 namespace dve {
 namespace {

@@ -1,8 +1,8 @@
 #pragma once
 
-// Ray-cast RGB-D frames of a small analytic world, made in code for the front-end tests: a floor
-// (z = 0), a back wall (y = wall_y) and one axis-aligned box standing on the floor. World W is
-// z up. Depth is exact planar depth along C's optical axis; colour is a procedural texture fixed
+// Ray-cast RGB-D frames of a small analytic world, made in code for the front-end tests and
+// `dve bench features`: a floor (z = 0), a back wall (y = wall_y) and one axis-aligned box
+// standing on the floor. World W is z up. Depth is exact planar depth along C's optical axis; colour is a procedural texture fixed
 // to world points (so it moves with the geometry between views) times a light scale, or black.
 #include <Eigen/Geometry>
 #include <algorithm>
