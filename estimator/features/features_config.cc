@@ -30,6 +30,7 @@ void SelectionConfig::Validate() const {
   RequireInRange("gamma", gamma, 0.0, 1.0);
   RequirePositive("s_sat", s_sat);
   RequireInRange("target_count", target_count, 1, 100000);
+  RequireInRange("oversampling", oversampling, 1.0, 100.0);
   RequirePositive("min_spacing_px", min_spacing_px);
   RequireInRange("max_spacing_px", max_spacing_px, min_spacing_px, 10000.0);
   RequireInRange("border_px", border_px, 0, 1000);

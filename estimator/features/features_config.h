@@ -70,10 +70,15 @@ struct DepthScoreConfig {
 /// best keypoints under an adaptive minimum spacing.
 struct SelectionConfig {
   double gamma = 0.5;          ///< weight of the visual map (1 visual only, 0 depth only)
-  /// s_sat: saturation of C_s. Below max(gamma, 1 - gamma) it caps the strongest single-modality
-  /// points so that multimodal points and weaker points of the other modality rank with them.
-  double s_sat = 0.4;
+  /// s_sat: saturation of C_s. At 0.5 (with gamma 0.5) a multimodal point can score no more
+  /// than the best point of a single modality, so the best of each modality survive next to
+  /// the multimodal ones (paper: "maintain the best keypoints from each modality").
+  double s_sat = 0.5;
   int target_count = 100;      ///< number of keypoints the spacing adapts toward
+  /// The spacing adapts until the spaced set holds oversampling * target_count points, of which
+  /// the best target_count are kept. Packing exactly target_count points makes the choice
+  /// fragile (a small score change re-packs the whole image); slack keeps it score-led.
+  double oversampling = 2.0;
   double min_spacing_px = 4.0;   ///< smallest allowed distance between keypoints [px]
   double max_spacing_px = 80.0;  ///< largest distance tried [px]
   int border_px = 32;          ///< no keypoint closer to the image border [px] (descriptor support)
@@ -83,6 +88,7 @@ struct SelectionConfig {
     a.Field("gamma", gamma);
     a.Field("s_sat", s_sat);
     a.Field("target_count", target_count);
+    a.Field("oversampling", oversampling);
     a.Field("min_spacing_px", min_spacing_px);
     a.Field("max_spacing_px", max_spacing_px);
     a.Field("border_px", border_px);
@@ -141,7 +147,7 @@ struct MatchConfig {
   int max_distance = 80;  ///< largest accepted Hamming distance [bits of 256]
   /// Lowe-style ratio: accept only if best < ratio * second best; 1 turns the test off.
   double ratio = 1.0;
-  bool cross_check = false;  ///< keep only mutual nearest neighbours
+  bool cross_check = true;  ///< keep only mutual nearest neighbours (as BRAND's own matcher)
 
   template <class Archive>
   void Serialize(Archive& a) {

@@ -85,19 +85,23 @@ Selection SelectKeypoints(const cv::Mat& combined, const cv::Mat& visual, const 
       const FeatureModality modality = has_visual && has_depth ? FeatureModality::kMultimodal
                                        : has_visual            ? FeatureModality::kVisual
                                                                : FeatureModality::kDepth;
-      candidates.push_back({u, v, row[u], modality});
+      const float unsaturated = static_cast<float>(config.gamma * visual.at<float>(v, u) +
+                                                   (1.0 - config.gamma) * depth.at<float>(v, u));
+      candidates.push_back({u, v, row[u], unsaturated, modality});
     }
   }
-  // Stable sort keeps raster order among equal scores: deterministic ties.
+  // Stable sort keeps raster order among fully equal points: deterministic ties.
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const SelectedKeypoint& a, const SelectedKeypoint& b) {
-                     return a.score > b.score;
+                     if (a.score != b.score) return a.score > b.score;
+                     return a.unsaturated > b.unsaturated;
                    });
 
   Selection out;
   out.candidate_count = static_cast<int>(candidates.size());
   const SpacedSelector selector(candidates, combined.cols, combined.rows);
-  const int target = config.target_count;
+  const int target =
+      static_cast<int>(std::ceil(config.target_count * config.oversampling - 1e-9));
   double spacing = config.max_spacing_px;
   if (static_cast<int>(selector.Select(spacing, target).size()) < target) {
     double lo = config.min_spacing_px, hi = config.max_spacing_px;
@@ -115,7 +119,9 @@ Selection SelectKeypoints(const cv::Mat& combined, const cv::Mat& visual, const 
     spacing = lo;
   }
   out.spacing_px = spacing;
-  for (const int i : selector.Select(spacing, target)) out.keypoints.push_back(candidates[i]);
+  for (const int i : selector.Select(spacing, config.target_count)) {
+    out.keypoints.push_back(candidates[i]);
+  }
   return out;
 }
 

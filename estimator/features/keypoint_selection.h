@@ -17,6 +17,7 @@ void CombineScoreMaps(const cv::Mat& visual, const cv::Mat& depth, double gamma,
 struct SelectedKeypoint {
   int u = 0, v = 0;      ///< pixel [px]
   float score = 0.0f;    ///< C_s at the pixel
+  float unsaturated = 0.0f;  ///< gamma V_s + (1 - gamma) D_s: orders points that C_s ties
   FeatureModality modality = FeatureModality::kVisual;
 };
 
@@ -26,11 +27,14 @@ struct Selection {
   int candidate_count = 0;  ///< pixels with C_s > 0 inside the border
 };
 
-/// Greedy selection, best score first (ties in raster order), of points at least `spacing`
+/// Greedy selection, best score first, of points at least `spacing`
 /// apart. The spacing adapts: the largest spacing in [min_spacing_px, max_spacing_px] (bisected
-/// to 0.25 px) that still yields target_count points is used, and the best target_count of them
-/// are kept; if even the smallest spacing yields fewer, all of those are kept. So sparse scenes
+/// to 0.25 px) that still yields oversampling * target_count points is used, and the best
+/// target_count of them are kept; if even the smallest spacing yields fewer, the best
+/// target_count of those (or all) are kept. So sparse scenes
 /// keep every usable point while rich scenes spread their points over the whole image.
+/// Points that s_sat makes equal are ordered by their unsaturated score, then in raster order,
+/// so the order never depends on where a point happens to lie unless the scores are equal too.
 /// Modality: which maps contribute a non-zero weighted score at the pixel.
 Selection SelectKeypoints(const cv::Mat& combined, const cv::Mat& visual, const cv::Mat& depth,
                           const SelectionConfig& config);

@@ -7,6 +7,8 @@
 #include "estimator/estimator_config.h"
 #include "sim/scenario/imu_config.h"
 #include "sim/scenario/rates_config.h"
+#include "sim/scenario/render_config.h"
+#include "sim/scenario/world_config.h"
 
 namespace dve {
 
@@ -29,6 +31,8 @@ struct Scenario {
   std::uint64_t seed = 1;        ///< root seed of every random stream of the run
   double duration_s = 30.0;      ///< simulated time [s]
   RatesConfig rates;
+  WorldConfig world;
+  RenderConfig render;
   SensorsConfig sensors;
   EstimatorConfig estimator;
 
@@ -39,6 +43,8 @@ struct Scenario {
     a.Field("seed", seed);
     a.Field("duration_s", duration_s);
     a.Field("rates", rates);
+    a.Field("world", world);
+    a.Field("render", render);
     a.Field("sensors", sensors);
     a.Field("estimator", estimator);
   }

@@ -75,9 +75,10 @@ TEST(SelectKeypointsTest, SpacingAdaptsToReachTheTargetCount) {
   config.s_sat = 2.0;
   const Selection s = SelectKeypoints(map, map, Zeros(), config);
   ASSERT_EQ(static_cast<int>(s.keypoints.size()), config.target_count);
-  // 100 points spread over the 576 x 416 inner image: the spacing settles far above the minimum
-  // (a hexagonal packing of 100 points there has spacing ~ 52 px; greedy packing gets near half).
-  EXPECT_GT(s.spacing_px, 20.0);
+  // 2 x 100 points spread over the 576 x 416 inner image: the spacing settles far above the
+  // minimum (a hexagonal packing of 200 points there has spacing ~ 37 px; greedy packing gets
+  // about half).
+  EXPECT_GT(s.spacing_px, 12.0);
   EXPECT_LT(s.spacing_px, config.max_spacing_px);
   for (std::size_t i = 0; i < s.keypoints.size(); ++i) {
     const SelectedKeypoint& a = s.keypoints[i];
@@ -93,10 +94,13 @@ TEST(SelectKeypointsTest, SpacingAdaptsToReachTheTargetCount) {
       EXPECT_GE(d, s.spacing_px);
     }
   }
-  // A looser spacing (+1 px) would no longer reach the target: the adaptation found the edge.
+  // A looser spacing (+1 px) would no longer reach oversampling x the target: the adaptation
+  // found the edge.
   config.min_spacing_px = s.spacing_px + 1.0;
   config.max_spacing_px = s.spacing_px + 1.0;
-  EXPECT_LT(SelectKeypoints(map, map, Zeros(), config).keypoints.size(), 100u);
+  config.target_count = 200;
+  config.oversampling = 1.0;
+  EXPECT_LT(SelectKeypoints(map, map, Zeros(), config).keypoints.size(), 200u);
 }
 
 TEST(SelectKeypointsTest, SparseScenesKeepEveryUsablePoint) {

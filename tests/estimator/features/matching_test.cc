@@ -16,6 +16,7 @@ TEST(MatchFeaturesTest, NearestWithinMaxDistance) {
   const FeatureList query = {At(10, 10, "1111"), At(20, 20, "11110000")};
   const FeatureList train = {At(100, 100, "0111"), At(50, 50, "1111"), At(60, 60, "11111111")};
   MatchConfig config;
+  config.cross_check = false;
   config.max_distance = 4;
   const auto matches = MatchFeatures(query, train, config);
   ASSERT_EQ(matches.size(), 2u);
@@ -59,6 +60,7 @@ TEST(MatchFeaturesTest, CrossCheckKeepsMutualNearest) {
   const FeatureList query = {At(0, 0, "1111"), At(0, 0, "0111")};
   const FeatureList train = {At(0, 0, "0111")};
   MatchConfig config;
+  config.cross_check = false;
   EXPECT_EQ(MatchFeatures(query, train, config).size(), 2u);  // both pick the only train
   config.cross_check = true;
   const auto mutual = MatchFeatures(query, train, config);
