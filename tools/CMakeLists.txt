@@ -8,9 +8,10 @@ add_executable(dve
   dve/version.cc
   dve/validate_command.cc
   dve/render_command.cc
-  dve/bench_features_command.cc)
+  dve/bench_features_command.cc
+  dve/eval_features_command.cc)
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(dve PRIVATE dve_scenario dve_render dve_features CLI11::CLI11 mujoco::mujoco
+target_link_libraries(dve PRIVATE dve_scenario dve_render dve_features dve_feature_eval CLI11::CLI11 mujoco::mujoco
                       opencv_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
 # Tests call the binary by its path; keep it at a predictable place in the build tree.
 set_target_properties(dve PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

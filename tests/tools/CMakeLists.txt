@@ -5,3 +5,6 @@ dve_test(render_command_test render_command_test.cc LIBS opencv_core opencv_imgc
 target_compile_definitions(render_command_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(render_command_test dve)
 dve_test(rendered_features_test rendered_features_test.cc LIBS dve_feature_eval LABELS component)
+dve_test(features_commands_test features_commands_test.cc LABELS component)
+target_compile_definitions(features_commands_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(features_commands_test dve)

@@ -20,6 +20,7 @@ void AddValidateCommand(CLI::App& app, int& exit_code);
 /// `dve render` and `dve bench render`.
 void AddRenderCommand(CLI::App& app, int& exit_code);
 void AddBenchFeaturesCommand(CLI::App& app, int& exit_code);
+void AddEvalFeaturesCommand(CLI::App& app, int& exit_code);
 
 /// The `dve bench` group, created on first use: each benchmark registers itself as
 /// `dve bench <what>` under it, so the group exists only once a benchmark does.

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   AddValidateCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
   AddBenchFeaturesCommand(app, exit_code);
+  AddEvalFeaturesCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);
