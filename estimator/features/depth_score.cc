@@ -60,35 +60,47 @@ void ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& config, De
     image->col(cols - 1).setTo(0.0f);
   }
 
-  const bool square = config.laplacian_neighbours == 8;
   const float n = static_cast<float>(config.laplacian_neighbours);
   // e(z) = k z^2 with k = subpixel / (focal * baseline).
   const float k = static_cast<float>(config.DepthError(1.0));
 
-  std::vector<Candidate> positive;
+  // Eq. 1 row by row, branch-free so that the compiler vectorises it; an invalid pixel among
+  // those used zeroes the result.
   for (int v = 1; v < rows - 1; ++v) {
     const float* up = depth.ptr<float>(v - 1);
     const float* mid = depth.ptr<float>(v);
     const float* down = depth.ptr<float>(v + 1);
     float* lap_row = out.laplacian.ptr<float>(v);
     float* clip_row = out.clipped.ptr<float>(v);
-    for (int u = 1; u < cols - 1; ++u) {
-      const float z = mid[u];
-      const float zl = mid[u - 1], zr = mid[u + 1], zu = up[u], zd = down[u];
-      float sum = zl + zr + zu + zd;
-      float sum_sq = zl * zl + zr * zr + zu * zu + zd * zd;
-      bool valid = z > 0.0f && zl > 0.0f && zr > 0.0f && zu > 0.0f && zd > 0.0f;
-      if (square) {
-        const float a = up[u - 1], b = up[u + 1], c = down[u - 1], d = down[u + 1];
-        sum += a + b + c + d;
-        sum_sq += a * a + b * b + c * c + d * d;
-        valid = valid && a > 0.0f && b > 0.0f && c > 0.0f && d > 0.0f;
+    if (config.laplacian_neighbours == 4) {
+      for (int u = 1; u < cols - 1; ++u) {
+        const float z = mid[u], zl = mid[u - 1], zr = mid[u + 1], zu = up[u], zd = down[u];
+        const bool valid = z > 0.0f && zl > 0.0f && zr > 0.0f && zu > 0.0f && zd > 0.0f;
+        const float laplacian = zl + zr + zu + zd - n * z;
+        const float score = laplacian - k * (zl * zl + zr * zr + zu * zu + zd * zd);
+        lap_row[u] = valid ? laplacian : 0.0f;
+        clip_row[u] = valid && score > 0.0f ? score : 0.0f;
       }
-      const float laplacian = valid ? sum - n * z : 0.0f;
-      const float score = valid ? laplacian - k * sum_sq : 0.0f;
-      lap_row[u] = laplacian;
-      clip_row[u] = score > 0.0f ? score : 0.0f;
-      if (score > 0.0f) positive.push_back({u, v, score});
+    } else {
+      for (int u = 1; u < cols - 1; ++u) {
+        const float z = mid[u];
+        const float a = up[u - 1], b = up[u], c = up[u + 1], d = mid[u - 1], e = mid[u + 1],
+                    f = down[u - 1], g = down[u], h = down[u + 1];
+        const bool valid = z > 0.0f && a > 0.0f && b > 0.0f && c > 0.0f && d > 0.0f &&
+                           e > 0.0f && f > 0.0f && g > 0.0f && h > 0.0f;
+        const float laplacian = a + b + c + d + e + f + g + h - n * z;
+        const float score = laplacian - k * (a * a + b * b + c * c + d * d + e * e + f * f +
+                                              g * g + h * h);
+        lap_row[u] = valid ? laplacian : 0.0f;
+        clip_row[u] = valid && score > 0.0f ? score : 0.0f;
+      }
+    }
+  }
+  std::vector<Candidate> positive;
+  for (int v = 1; v < rows - 1; ++v) {
+    const float* clip_row = out.clipped.ptr<float>(v);
+    for (int u = 1; u < cols - 1; ++u) {
+      if (clip_row[u] > 0.0f) positive.push_back({u, v, clip_row[u]});
     }
   }
 

@@ -76,18 +76,23 @@ Selection SelectKeypoints(const cv::Mat& combined, const cv::Mat& visual, const 
   DVE_DEMAND(combined.size() == visual.size() && combined.size() == depth.size());
   const int b = config.border_px;
   std::vector<SelectedKeypoint> candidates;
-  for (int v = b; v < combined.rows - b; ++v) {
-    const float* row = combined.ptr<float>(v);
-    for (int u = b; u < combined.cols - b; ++u) {
-      if (!(row[u] > 0.0f)) continue;
-      const bool has_visual = config.gamma > 0.0 && visual.at<float>(v, u) > 0.0f;
-      const bool has_depth = config.gamma < 1.0 && depth.at<float>(v, u) > 0.0f;
+  if (combined.cols > 2 * b && combined.rows > 2 * b) {
+    // C_s is sparse: let OpenCV's vectorised scan find the non-zero pixels (raster order).
+    std::vector<cv::Point> nonzero;
+    cv::findNonZero(combined(cv::Rect(b, b, combined.cols - 2 * b, combined.rows - 2 * b)) > 0.0f,
+                    nonzero);
+    candidates.reserve(nonzero.size());
+    for (const cv::Point& p : nonzero) {
+      const int u = p.x + b, v = p.y + b;
+      const float visual_score = visual.at<float>(v, u), depth_score = depth.at<float>(v, u);
+      const bool has_visual = config.gamma > 0.0 && visual_score > 0.0f;
+      const bool has_depth = config.gamma < 1.0 && depth_score > 0.0f;
       const FeatureModality modality = has_visual && has_depth ? FeatureModality::kMultimodal
                                        : has_visual            ? FeatureModality::kVisual
                                                                : FeatureModality::kDepth;
-      const float unsaturated = static_cast<float>(config.gamma * visual.at<float>(v, u) +
-                                                   (1.0 - config.gamma) * depth.at<float>(v, u));
-      candidates.push_back({u, v, row[u], unsaturated, modality});
+      const float unsaturated =
+          static_cast<float>(config.gamma * visual_score + (1.0 - config.gamma) * depth_score);
+      candidates.push_back({u, v, combined.at<float>(v, u), unsaturated, modality});
     }
   }
   // Stable sort keeps raster order among fully equal points: deterministic ties.
