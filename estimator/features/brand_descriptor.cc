@@ -82,7 +82,7 @@ double BrandExtractor::Orientation(int u, int v, double scale, double keypoint_d
   const int radius = std::max(2, static_cast<int>(std::lround(config_.orientation_radius_px * scale)));
   const double max_offset = config_.orientation_max_depth_offset_m;
   double visual_mass = 0.0, visual_x = 0.0, visual_y = 0.0;
-  double depth_mass = 0.0, depth_x = 0.0, depth_y = 0.0;
+  double depth_count = 0.0, depth_x = 0.0, depth_y = 0.0;
   for (int dv = -radius; dv <= radius; ++dv) {
     const int vv = v + dv;
     if (vv < 0 || vv >= gray_.rows) continue;
@@ -98,7 +98,7 @@ double BrandExtractor::Orientation(int u, int v, double scale, double keypoint_d
       visual_y += w * dv;
       if (keypoint_depth_m > 0.0 && depth_row[uu] > 0.0f) {
         const double offset = std::clamp(depth_row[uu] - keypoint_depth_m, -max_offset, max_offset);
-        depth_mass += std::fabs(offset);
+        depth_count += 1.0;
         depth_x += offset * du;
         depth_y += offset * dv;
       }
@@ -109,9 +109,12 @@ double BrandExtractor::Orientation(int u, int v, double scale, double keypoint_d
     x += visual_x / visual_mass;
     y += visual_y / visual_mass;
   }
-  if (depth_mass > 0.0) {
-    x += config_.orientation_depth_weight * depth_x / depth_mass;
-    y += config_.orientation_depth_weight * depth_y / depth_mass;
+  if (depth_count > 0.0) {
+    // In units of the clip: a full-clip step over half the disc gives an offset of about r / 2,
+    // while the float-level depth ripple of a flat surface gives next to nothing.
+    const double norm = config_.orientation_depth_weight / (depth_count * max_offset);
+    x += depth_x * norm;
+    y += depth_y * norm;
   }
   return (x == 0.0 && y == 0.0) ? 0.0 : std::atan2(y, x);
 }

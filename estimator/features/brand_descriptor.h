@@ -24,8 +24,11 @@
 /// Orientation: BRAND took SURF's; here the keypoint angle is the direction of the sum of two
 /// centroid offsets over a disc of radius orientation_radius_px * scale:
 ///  - the intensity centroid (Rosin; ORB's), weights max(0, I - I_DN);
-///  - the depth-offset centroid, weights clip(z - z_keypoint, +-orientation_max_depth_offset_m)
-///    normalised by the sum of their magnitudes, times orientation_depth_weight.
+///  - the depth-offset centroid: sum of clip(z - z_keypoint, +-orientation_max_depth_offset_m)
+///    times the pixel offset, divided by (pixel count * orientation_max_depth_offset_m), times
+///    orientation_depth_weight. Measured against the clip rather than normalised by its own
+///    mass, it is large at real depth structure and vanishes on flat surfaces, where it would
+///    otherwise turn the depth ripple of a fronto-parallel wall into a random direction.
 /// Both offsets rotate with the image, so their sum does too. On a black image the intensity
 /// term is exactly 0 and the depth term alone orients the pattern (at a depth corner it points
 /// to the background); with neither (flat and black) the angle is 0.
