@@ -1,5 +1,7 @@
 # The `dve` command line. Each subcommand lives in its own file under dve/ and registers itself
 # in main.cc.
+add_subdirectory(feature_eval)
+
 # The git commit is read at every build (not only at configure time), so --version stays true.
 set(DVE_BUILD_INFO_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/dve/build_info.h)
 add_custom_target(dve_build_info
@@ -16,9 +18,12 @@ add_executable(dve
   dve/score_command.cc
   dve/run_command.cc
   dve/bench_control_command.cc
-  dve/bench_filter_command.cc)
+  dve/bench_filter_command.cc
+  dve/bench_features_command.cc
+  dve/eval_features_command.cc)
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dve PRIVATE dve_scenario dve_render dve_eval dve_loop dve_estimator dve_random
+                      dve_features dve_feature_eval
                       CLI11::CLI11 mujoco::mujoco opencv_core opencv_imgcodecs opencv_imgproc
                       nlohmann_json::nlohmann_json)
 # Tests call the binary by its path; keep it at a predictable place in the build tree.

@@ -58,6 +58,7 @@ void Scenario::Validate() const {
   ValidateNested("control", control);
   ValidateNested("reference", reference);
   ValidateNested("pass_criteria", pass_criteria);
+  ValidateNested("estimator", estimator);
 }
 
 }  // namespace dve

@@ -5,6 +5,7 @@
 
 #include "estimator/core/config.h"
 #include "sim/scenario/control_config.h"
+#include "estimator/estimator_config.h"
 #include "sim/scenario/imu_config.h"
 #include "sim/scenario/pass_criteria_config.h"
 #include "sim/scenario/rates_config.h"
@@ -39,6 +40,7 @@ struct Scenario {
   ControlConfig control;
   ReferenceConfig reference;
   PassCriteriaConfig pass_criteria;
+  EstimatorConfig estimator;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -53,6 +55,7 @@ struct Scenario {
     a.Field("control", control);
     a.Field("reference", reference);
     a.Field("pass_criteria", pass_criteria);
+    a.Field("estimator", estimator);
   }
   void Validate() const;
 };

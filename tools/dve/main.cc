@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   AddRenderCommand(app, exit_code);
   AddScoreCommand(app, exit_code);
   AddBenchFilterCommand(app, exit_code);
+  AddBenchFeaturesCommand(app, exit_code);
+  AddEvalFeaturesCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);
