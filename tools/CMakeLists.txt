@@ -5,8 +5,9 @@ configure_file(dve/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/dve/bui
 add_executable(dve
   dve/main.cc
   dve/version.cc
-  dve/validate_command.cc)
+  dve/validate_command.cc
+  dve/bench_sensors_command.cc)
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(dve PRIVATE dve_scenario CLI11::CLI11 mujoco::mujoco opencv_core)
+target_link_libraries(dve PRIVATE dve_scenario dve_sensors CLI11::CLI11 mujoco::mujoco opencv_core)
 # Tests call the binary by its path; keep it at a predictable place in the build tree.
 set_target_properties(dve PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -24,8 +24,6 @@ std::uint64_t Fnv1a64(std::string_view text) {
   return hash;
 }
 
-std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
 }  // namespace
 
 std::uint64_t DeriveStreamSeed(std::uint64_t root_seed, std::string_view name) {
@@ -40,18 +38,6 @@ RandomStream::RandomStream(std::uint64_t root_seed, std::string_view name)
   // xoshiro's state is filled from SplitMix64, as its authors recommend; it is never all zero.
   std::uint64_t x = seed_;
   for (auto& word : state_) word = SplitMix64(x);
-}
-
-std::uint64_t RandomStream::NextU64() {
-  const std::uint64_t result = RotateLeft(state_[1] * 5, 7) * 9;
-  const std::uint64_t t = state_[1] << 17;
-  state_[2] ^= state_[0];
-  state_[3] ^= state_[1];
-  state_[1] ^= state_[2];
-  state_[0] ^= state_[3];
-  state_[2] ^= t;
-  state_[3] = RotateLeft(state_[3], 45);
-  return result;
 }
 
 double RandomStream::Uniform01() {

@@ -18,8 +18,18 @@ class RandomStream {
  public:
   RandomStream(std::uint64_t root_seed, std::string_view name);
 
-  /// Next raw 64-bit output of the engine.
-  std::uint64_t NextU64();
+  /// Next raw 64-bit output of the engine (inline: per-pixel noise draws millions a frame).
+  std::uint64_t NextU64() {
+    const std::uint64_t result = RotateLeft(state_[1] * 5, 7) * 9;
+    const std::uint64_t t = state_[1] << 17;
+    state_[2] ^= state_[0];
+    state_[3] ^= state_[1];
+    state_[1] ^= state_[2];
+    state_[0] ^= state_[3];
+    state_[2] ^= t;
+    state_[3] = RotateLeft(state_[3], 45);
+    return result;
+  }
   /// Uniform on [0, 1), 53 random bits.
   double Uniform01();
   /// Uniform on [lo, hi).
@@ -37,6 +47,8 @@ class RandomStream {
   const std::string& name() const { return name_; }
 
  private:
+  static std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
   std::string name_;
   std::uint64_t seed_;
   std::array<std::uint64_t, 4> state_;

@@ -1,6 +1,6 @@
 # Scenario config structs (plain structs with defaults and Validate, no YAML) and the strict
 # YAML loading and writing of them: the only place yaml-cpp is used.
-add_library(dve_scenario_config scenario_config.cc)
+add_library(dve_scenario_config scenario_config.cc camera_noise_config.cc depth_noise_config.cc)
 target_include_directories(dve_scenario_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_scenario_config PUBLIC dve_core)
 

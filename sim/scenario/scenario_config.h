@@ -4,6 +4,8 @@
 #include <string>
 
 #include "estimator/core/config.h"
+#include "sim/scenario/camera_noise_config.h"
+#include "sim/scenario/depth_noise_config.h"
 #include "sim/scenario/imu_config.h"
 #include "sim/scenario/rates_config.h"
 
@@ -12,10 +14,14 @@ namespace dve {
 /// The sensors carried by the vehicle (or by hand).
 struct SensorsConfig {
   ImuConfig imu;
+  CameraNoiseConfig camera;  ///< low-light model of the colour camera
+  DepthNoiseConfig depth;    ///< D435 depth model
 
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("imu", imu);
+    a.Field("camera", camera);
+    a.Field("depth", depth);
   }
   void Validate() const;
 };

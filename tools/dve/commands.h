@@ -17,6 +17,7 @@ enum ExitCode : int {
 std::string VersionText();
 
 void AddValidateCommand(CLI::App& app, int& exit_code);
+void AddBenchSensorsCommand(CLI::App& app, int& exit_code);
 
 /// The `dve bench` group, created on first use: each benchmark registers itself as
 /// `dve bench <what>` under it, so the group exists only once a benchmark does.

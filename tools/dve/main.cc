@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
 
   int exit_code = kExitSuccess;
   AddValidateCommand(app, exit_code);
+  AddBenchSensorsCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

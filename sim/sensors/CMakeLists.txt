@@ -1,0 +1,12 @@
+# Sensor models: low-light colour camera (EMVA 1288), D435 depth, strapdown IMU (Kalibr), and
+# the Allan deviation used to check the IMU. Each model is a pure function of (truth, config,
+# its named random stream).
+add_library(dve_sensors
+  allan_deviation.cc
+  d435_depth.cc
+  imu_model.cc
+  low_light_camera.cc
+  ziggurat_normal.cc)
+target_include_directories(dve_sensors PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dve_sensors PUBLIC dve_core dve_random dve_scenario_config Eigen3::Eigen
+                      opencv_core PRIVATE opencv_imgproc)

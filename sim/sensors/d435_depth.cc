@@ -1,0 +1,237 @@
+#include "sim/sensors/d435_depth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+#include <stdexcept>
+
+#include <opencv2/imgproc.hpp>
+
+#include "sim/sensors/ziggurat_normal.h"
+
+namespace dve {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+/// Rounds to the nearest integer (ties to even) for |x| < 2^51 without a branch or a
+/// conversion, so that loops using it vectorise: adding 1.5 * 2^52 leaves no fraction bits.
+inline double RoundNearest(double x) {
+  constexpr double kMagic = 0x1.8p52;
+  return (x + kMagic) - kMagic;
+}
+
+/// Steps 3 and 5 of the model for one pixel: disparity noise, subpixel and depth quantisation.
+/// A pixel with no return (z = 0) gives an infinite disparity and so 0.
+struct Measurement {
+  double fb;        ///< fx B [px m]
+  double sigma_d;   ///< disparity noise [px]
+  double step;      ///< disparity step [px], 0 for none
+  double inv_step;  ///< 1 / step
+  double unit;      ///< depth unit [m]
+  double inv_unit;  ///< 1 / unit
+
+  double operator()(double z, double unit_noise) const {
+    double disparity = fb / z + sigma_d * unit_noise;
+    if (step > 0.0) disparity = RoundNearest(disparity * inv_step) * step;
+    return RoundNearest(fb / disparity * inv_unit) * unit;
+  }
+
+  /// The whole row; branch-free, so the compiler vectorises it.
+  void Row(const float* z, const float* unit_noise, int n, float* out) const {
+    if (step > 0.0) {
+      for (int i = 0; i < n; ++i) {
+        const double disparity =
+            RoundNearest((fb / z[i] + sigma_d * unit_noise[i]) * inv_step) * step;
+        out[i] = static_cast<float>(RoundNearest(fb / disparity * inv_unit) * unit);
+      }
+    } else {
+      for (int i = 0; i < n; ++i) {
+        const double disparity = fb / z[i] + sigma_d * unit_noise[i];
+        out[i] = static_cast<float>(RoundNearest(fb / disparity * inv_unit) * unit);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+D435DepthModel::D435DepthModel(const DepthNoiseConfig& config) : config_(config) {
+  config_.Validate();
+  const double sigma = config_.correlation_length_px;
+  if (sigma > 0.0) {
+    const int radius = static_cast<int>(std::ceil(3.0 * sigma));
+    kernel_ = cv::getGaussianKernel(2 * radius + 1, sigma, CV_64F);
+    // Smoothing unit white noise with the separable kernel g x g leaves a variance of
+    // (sum g_i^2)^2; dividing g by sqrt(sum g_i^2) restores unit variance.
+    const double sum_sq = kernel_.dot(kernel_);
+    kernel_ = kernel_ / std::sqrt(sum_sq);
+    kernel_.convertTo(kernel_, CV_32F);
+  }
+}
+
+double D435DepthModel::DepthSigma(double z, double fx) const {
+  return z * z * config_.subpixel_sigma_px / (fx * config_.baseline_m);
+}
+
+cv::Mat D435DepthModel::NoiseField(cv::Size size, RandomStream& stream, cv::Mat& white,
+                                   cv::Mat& smooth) const {
+  const int pad = kernel_.empty() ? 0 : kernel_.rows / 2;
+  // Padding by the kernel radius gives border pixels the same statistics as inner ones.
+  white.create(size.height + 2 * pad, size.width + 2 * pad, CV_32FC1);
+  FillZigguratNormals(white.ptr<float>(0), white.total(), stream);
+  if (kernel_.empty()) return white;
+  cv::sepFilter2D(white, smooth, CV_32F, kernel_, kernel_, cv::Point(-1, -1), 0.0,
+                  cv::BORDER_REPLICATE);
+  return smooth(cv::Rect(pad, pad, size.width, size.height));
+}
+
+namespace {
+
+/// Buffers reused from frame to frame (one set per thread): fresh multi-megabyte allocations
+/// cost a page fault per 4 KiB, more than the model itself.
+struct Scratch {
+  cv::Mat white, smooth, near_depth, far_depth, no_return_as_far;
+  std::vector<double> xs, ys;
+  std::vector<float> measured_row;
+};
+
+}  // namespace
+
+cv::Mat D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
+                              RandomStream& stream, cv::Mat* fate_out) const {
+  cv::Mat depth;
+  Apply(true_depth, k, stream, depth, fate_out);
+  return depth;
+}
+
+void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
+                           RandomStream& stream, cv::Mat& out, cv::Mat* fate_out) const {
+  if (true_depth.type() != CV_32FC1) {
+    throw std::invalid_argument("D435DepthModel::Apply: the depth image must be CV_32FC1, got type " +
+                                std::to_string(true_depth.type()));
+  }
+  const int rows = true_depth.rows;
+  const int cols = true_depth.cols;
+  thread_local Scratch scratch;
+  const cv::Mat noise = NoiseField(true_depth.size(), stream, scratch.white, scratch.smooth);
+  // Nearest and farthest valid depth of each 3x3 neighbourhood (pixels with no return left
+  // out: they count as infinitely far for the nearest and as 0 for the farthest).
+  cv::Mat& far_depth = scratch.far_depth;
+  cv::Mat& near_depth = scratch.near_depth;
+  cv::dilate(true_depth, far_depth, cv::Mat());
+  scratch.no_return_as_far.create(true_depth.size(), CV_32FC1);
+  for (int r = 0; r < rows; ++r) {
+    const float* z = true_depth.ptr<float>(r);
+    float* z_or_far = scratch.no_return_as_far.ptr<float>(r);
+    for (int c = 0; c < cols; ++c) z_or_far[c] = z[c] > 0.0f ? z[c] : std::numeric_limits<float>::max();
+  }
+  cv::erode(scratch.no_return_as_far, near_depth, cv::Mat());
+
+  out.create(true_depth.size(), CV_32FC1);
+  out.setTo(0.0f);
+  cv::Mat local_fate;
+  cv::Mat& fate = fate_out != nullptr ? *fate_out : local_fate;
+  fate.create(true_depth.size(), CV_8UC1);
+  scratch.xs.resize(cols);
+  scratch.ys.resize(rows);
+  double* const xs = scratch.xs.data();  // normalised image coordinates of columns and rows
+  double* const ys = scratch.ys.data();
+  for (int c = 0; c < cols; ++c) xs[c] = (c - k.cx) / k.fx;
+  for (int r = 0; r < rows; ++r) ys[r] = (r - k.cy) / k.fy;
+
+  // Configuration in locals: the compiler cannot keep members in registers across the byte
+  // stores below.
+  const double fb = k.fx * config_.baseline_m;
+  const double step = config_.disparity_step_px;
+  const Measurement measure{fb,   config_.subpixel_sigma_px, step, step > 0.0 ? 1.0 / step : 0.0,
+                            config_.depth_unit_m, 1.0 / config_.depth_unit_m};
+  const bool left_band = config_.left_band;
+  const double min_range = config_.min_range_m;
+  const double max_range = config_.max_range_m;
+  const double start_rad = config_.grazing_hole_start_deg * kDegToRad;
+  const double cos_start = std::cos(start_rad);
+  const double cos_start_sq = cos_start * cos_start;
+  const double grazing_span_rad = (90.0 - config_.grazing_hole_start_deg) * kDegToRad;
+  const double p_drop = config_.edge_dropout_probability;
+  const double p_fly = config_.flying_pixel_probability;
+  const double jump = config_.edge_jump_fraction;
+  scratch.measured_row.resize(cols);
+  float* const measured_row = scratch.measured_row.data();
+
+  for (int r = 0; r < rows; ++r) {
+    const float* z_row = true_depth.ptr<float>(r);
+    const float* z_up = true_depth.ptr<float>(std::max(r - 1, 0));
+    const float* z_down = true_depth.ptr<float>(std::min(r + 1, rows - 1));
+    const float* near_row = near_depth.ptr<float>(r);
+    const float* far_row = far_depth.ptr<float>(r);
+    const float* n_row = noise.ptr<float>(r);
+    float* o_row = out.ptr<float>(r);
+    std::uint8_t* f_row = fate.ptr<std::uint8_t>(r);
+    const bool inner_row = r > 0 && r + 1 < rows;
+    const double yc = ys[r];
+    const double yu = ys[std::max(r - 1, 0)], yd = ys[std::min(r + 1, rows - 1)];
+    measure.Row(z_row, n_row, cols, measured_row);
+    for (int c = 0; c < cols; ++c) {
+      const double z_true = z_row[c];
+      if (!(z_true > 0.0)) {
+        f_row[c] = std::uint8_t(DepthPixelFate::kNoReturn);
+        continue;
+      }
+      double z = z_true;
+      DepthPixelFate outcome = DepthPixelFate::kValid;
+      const double z_near = near_row[c], z_far = far_row[c];
+      if (z_far - z_near > jump * z_near) {
+        // 1. Discontinuity.
+        const double u = stream.Uniform01();
+        if (u < p_drop) {
+          outcome = DepthPixelFate::kEdgeDropout;
+        } else if (u < p_drop + p_fly) {
+          outcome = DepthPixelFate::kFlyingPixel;
+          z = z_near + (u - p_drop) / p_fly * (z_far - z_near);
+        }
+      } else if (inner_row && c > 0 && c + 1 < cols) {
+        // 2. Grazing angle: the normal is the cross product of the chords between the
+        // back-projected left/right and up/down neighbours; the test compares squares, so the
+        // common case needs no square root.
+        const double zl = z_row[c - 1], zr = z_row[c + 1], zu = z_up[c], zd = z_down[c];
+        if (zl > 0.0 && zr > 0.0 && zu > 0.0 && zd > 0.0) {
+          const double xl = xs[c - 1], xr = xs[c + 1], xc = xs[c];
+          const double au_x = xr * zr - xl * zl, au_y = yc * (zr - zl), au_z = zr - zl;
+          const double av_x = xc * (zd - zu), av_y = yd * zd - yu * zu, av_z = zd - zu;
+          const double n_x = au_y * av_z - au_z * av_y;
+          const double n_y = au_z * av_x - au_x * av_z;
+          const double n_z = au_x * av_y - au_y * av_x;
+          const double n_dot_ray = n_x * xc + n_y * yc + n_z;
+          const double n_sq = n_x * n_x + n_y * n_y + n_z * n_z;
+          const double ray_sq = xc * xc + yc * yc + 1.0;
+          if (n_dot_ray * n_dot_ray < cos_start_sq * n_sq * ray_sq) {
+            const double angle = std::acos(std::fabs(n_dot_ray) / std::sqrt(n_sq * ray_sq));
+            if (stream.Uniform01() < (angle - start_rad) / grazing_span_rad) {
+              outcome = DepthPixelFate::kGrazingHole;
+            }
+          }
+        }
+      }
+      // 3. and 5. Noise and quantisation: done for the row above, again for a flying pixel.
+      const double z_measured =
+          outcome == DepthPixelFate::kFlyingPixel ? measure(z, n_row[c]) : measured_row[c];
+      // 4. Validity.
+      if (left_band && (c + 0.5) * z_true < fb) {  // c < fb / z - 1/2
+        outcome = DepthPixelFate::kLeftBand;
+      } else if (outcome == DepthPixelFate::kValid || outcome == DepthPixelFate::kFlyingPixel) {
+        if (!(z_measured >= min_range && z_measured <= max_range)) {
+          outcome = DepthPixelFate::kOutOfRange;
+        }
+      }
+      f_row[c] = std::uint8_t(outcome);
+      if (outcome == DepthPixelFate::kValid || outcome == DepthPixelFate::kFlyingPixel) {
+        o_row[c] = static_cast<float>(z_measured);
+      }
+    }
+  }
+}
+
+}  // namespace dve

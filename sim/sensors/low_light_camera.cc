@@ -1,0 +1,215 @@
+#include "sim/sensors/low_light_camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace dve {
+namespace {
+
+// The Poisson pmf is evaluated over mean +- (12 sqrt(mean) + 12) and the read noise over
+// +- 10 sigma: the mass left outside is below 1e-20, far under the 2^-32 resolution of the
+// alias tables.
+constexpr double kPoissonSpan = 12.0;
+constexpr double kGaussSpan = 10.0;
+
+double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+/// Adds `mass` to pmf for electrons `electrons` read out with Gaussian noise of `sigma_dn`,
+/// offset, rounded and clipped to [0, max_dn].
+void SpreadOverDn(double mass, double electrons, double gain, double sigma_dn, double offset,
+                  int max_dn, std::vector<double>& pmf) {
+  const double centre = offset + gain * electrons;
+  if (sigma_dn < 1e-9) {
+    const int dn = static_cast<int>(std::clamp(std::floor(centre + 0.5), 0.0, double(max_dn)));
+    pmf[dn] += mass;
+    return;
+  }
+  const int lo = static_cast<int>(std::clamp(std::floor(centre - kGaussSpan * sigma_dn), 0.0,
+                                             double(max_dn)));
+  const int hi = static_cast<int>(std::clamp(std::ceil(centre + kGaussSpan * sigma_dn), 0.0,
+                                             double(max_dn)));
+  double below = lo == 0 ? 0.0 : NormalCdf((lo - 0.5 - centre) / sigma_dn);
+  for (int dn = lo; dn <= hi; ++dn) {
+    const double above = dn == max_dn ? 1.0 : NormalCdf((dn + 0.5 - centre) / sigma_dn);
+    pmf[dn] += mass * (above - below);
+    below = above;
+  }
+}
+
+/// Exact distribution of the raw DN for a pixel with `mean_electrons` expected electrons
+/// (photo-electrons plus dark current; their sum is Poisson).
+std::vector<double> RawDnDistribution(const CameraNoiseConfig& c, double mean_electrons) {
+  const int max_dn = c.adc_max_dn();
+  const double gain = c.system_gain_dn_per_e();
+  const double sigma_dn = gain * c.read_noise_e;
+  std::vector<double> pmf(max_dn + 1, 0.0);
+  if (mean_electrons <= 0.0) {
+    SpreadOverDn(1.0, 0.0, gain, sigma_dn, c.black_level_dn, max_dn, pmf);
+    return pmf;
+  }
+  const double spread = kPoissonSpan * std::sqrt(mean_electrons) + kPoissonSpan;
+  const auto k_lo = static_cast<std::int64_t>(std::max(0.0, std::floor(mean_electrons - spread)));
+  const auto k_hi = static_cast<std::int64_t>(std::ceil(mean_electrons + spread));
+  // Beyond this many electrons every read-out lands on the ADC's top code.
+  const double top_electrons =
+      (max_dn + 0.5 - c.black_level_dn + kGaussSpan * sigma_dn) / gain;
+  const double log_mean = std::log(mean_electrons);
+  double spread_so_far = 0.0;
+  for (std::int64_t k = k_lo; k <= k_hi; ++k) {
+    const double electrons = std::min(double(k), c.full_well_e);
+    if (double(k) >= c.full_well_e || electrons >= top_electrons) {
+      // Every larger count reads out like this one (full well or ADC top): give it the rest.
+      SpreadOverDn(std::max(0.0, 1.0 - spread_so_far), electrons, gain, sigma_dn,
+                   c.black_level_dn, max_dn, pmf);
+      spread_so_far = 1.0;
+      break;
+    }
+    const double mass =
+        std::exp(double(k) * log_mean - mean_electrons - std::lgamma(double(k) + 1.0));
+    SpreadOverDn(mass, electrons, gain, sigma_dn, c.black_level_dn, max_dn, pmf);
+    spread_so_far += mass;
+  }
+  double total = 0.0;
+  for (const double p : pmf) total += p;
+  for (double& p : pmf) p /= total;
+  return pmf;
+}
+
+}  // namespace
+
+double SrgbToLinear(double encoded) {
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
+}
+
+double LinearToSrgb(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+}
+
+double PhotonsPerPixel(const CameraNoiseConfig& c, double linear_value) {
+  return linear_value * c.illuminance_scale * c.white_photon_rate_per_s * c.exposure_s;
+}
+
+EmvaPrediction PredictEmva(const CameraNoiseConfig& c, double photons) {
+  const double gain = c.system_gain_dn_per_e();
+  const double signal_e = c.quantum_efficiency * photons;
+  const double dark_e = c.dark_current_e_per_s * c.exposure_s;
+  const double dark_variance_e2 = c.read_noise_e * c.read_noise_e + dark_e;
+  EmvaPrediction p;
+  p.mean_dn = c.black_level_dn + gain * (signal_e + dark_e);
+  p.variance_dn2 = gain * gain * (dark_variance_e2 + signal_e) + 1.0 / 12.0;
+  p.snr = signal_e / std::sqrt(dark_variance_e2 + 1.0 / (12.0 * gain * gain) + signal_e);
+  return p;
+}
+
+LowLightCamera::LowLightCamera(const CameraNoiseConfig& config) : config_(config) {
+  config_.Validate();
+  const double dark_e = config_.dark_current_e_per_s * config_.exposure_s;
+  for (int code = 0; code < 256; ++code) {
+    const double photons = PhotonsPerPixel(config_, SrgbToLinear(code / 255.0));
+    const std::vector<double> pmf =
+        RawDnDistribution(config_, config_.quantum_efficiency * photons + dark_e);
+    // Support: from the first to the last DN with non-zero probability.
+    int first = 0;
+    while (pmf[first] == 0.0) ++first;
+    int last = static_cast<int>(pmf.size()) - 1;
+    while (pmf[last] == 0.0) --last;
+    Level& level = levels_[code];
+    level.offset = static_cast<std::uint32_t>(probability_.size());
+    level.size = static_cast<std::uint32_t>(last - first + 1);
+    level.first_dn = static_cast<std::uint16_t>(first);
+
+    // Vose's alias method over the support.
+    const int n = static_cast<int>(level.size);
+    std::vector<double> scaled(n);
+    std::vector<int> small;
+    std::vector<int> large;
+    for (int i = 0; i < n; ++i) {
+      scaled[i] = pmf[first + i] * n;
+      (scaled[i] < 1.0 ? small : large).push_back(i);
+    }
+    std::vector<std::uint32_t> keep(n, 0xFFFFFFFFu);
+    std::vector<std::uint16_t> alias(n);
+    for (int i = 0; i < n; ++i) alias[i] = static_cast<std::uint16_t>(i);
+    while (!small.empty() && !large.empty()) {
+      const int s = small.back();
+      small.pop_back();
+      const int l = large.back();
+      keep[s] = static_cast<std::uint32_t>(std::min(scaled[s] * 0x1.0p32, 4294967295.0));
+      alias[s] = static_cast<std::uint16_t>(l);
+      scaled[l] -= 1.0 - scaled[s];
+      if (scaled[l] < 1.0) {
+        large.pop_back();
+        small.push_back(l);
+      }
+    }
+    // Entries left on either list hold probability 1 up to rounding: they keep themselves.
+    for (int i = 0; i < n; ++i) {
+      probability_.push_back(pmf[first + i]);
+      keep_threshold_.push_back(keep[i]);
+      alias_.push_back(alias[i]);
+    }
+  }
+
+  const int max_dn = config_.adc_max_dn();
+  output_lut_.resize(max_dn + 1);
+  const bool srgb = config_.output_gamma == "srgb";
+  for (int dn = 0; dn <= max_dn; ++dn) {
+    const double x = std::clamp((dn - config_.black_level_dn) / (max_dn - config_.black_level_dn),
+                                0.0, 1.0);
+    output_lut_[dn] = static_cast<std::uint8_t>(std::lround(255.0 * (srgb ? LinearToSrgb(x) : x)));
+  }
+}
+
+double LowLightCamera::OutputProbability(int code, int dn) const {
+  const Level& level = levels_.at(code);
+  const int i = dn - level.first_dn;
+  if (i < 0 || i >= static_cast<int>(level.size)) return 0.0;
+  return probability_[level.offset + i];
+}
+
+CameraImage LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream) const {
+  CameraImage out;
+  Apply(rendered_bgr, stream, out);
+  return out;
+}
+
+void LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream,
+                           CameraImage& out) const {
+  if (rendered_bgr.type() != CV_8UC3) {
+    throw std::invalid_argument("LowLightCamera::Apply: the render must be CV_8UC3 (BGR), got type " +
+                                std::to_string(rendered_bgr.type()));
+  }
+  out.raw_dn.create(rendered_bgr.size(), CV_16UC3);
+  out.bgr.create(rendered_bgr.size(), CV_8UC3);
+  const int values_per_row = rendered_bgr.cols * 3;
+  // A local copy of the stream can live in registers: the byte stores below could otherwise
+  // alias its state and force it through memory on every draw.
+  RandomStream local = stream;
+  const Level* levels = levels_.data();
+  const std::uint32_t* keep_threshold = keep_threshold_.data();
+  const std::uint16_t* alias = alias_.data();
+  const std::uint8_t* output_lut = output_lut_.data();
+  for (int row = 0; row < rendered_bgr.rows; ++row) {
+    const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);
+    std::uint16_t* raw = out.raw_dn.ptr<std::uint16_t>(row);
+    std::uint8_t* shown = out.bgr.ptr<std::uint8_t>(row);
+    for (int i = 0; i < values_per_row; ++i) {
+      const Level& level = levels[in[i]];
+      const std::uint64_t bits = local.NextU64();
+      // High 32 bits pick an entry (multiply-shift), low 32 bits are the coin.
+      const auto entry = static_cast<std::uint32_t>(((bits >> 32) * level.size) >> 32);
+      const std::uint32_t index = level.offset + entry;
+      // Select without a branch: the coin is random, so a branch would often mispredict.
+      const std::uint32_t keep_mask =
+          0u - static_cast<std::uint32_t>(static_cast<std::uint32_t>(bits) < keep_threshold[index]);
+      const std::uint32_t chosen = (entry & keep_mask) | (alias[index] & ~keep_mask);
+      const auto dn = static_cast<std::uint16_t>(level.first_dn + chosen);
+      raw[i] = dn;
+      shown[i] = output_lut[dn];
+    }
+  }
+  stream = local;
+}
+
+}  // namespace dve

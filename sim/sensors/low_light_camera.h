@@ -1,0 +1,79 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "sim/random/random_stream.h"
+#include "sim/scenario/camera_noise_config.h"
+
+/// Low-light colour camera: the EMVA 1288 linear sensor model applied to a rendered image.
+namespace dve {
+
+/// sRGB transfer functions (IEC 61966-2-1) on [0, 1].
+double SrgbToLinear(double encoded);
+double LinearToSrgb(double linear);
+
+/// Mean photons per pixel and exposure, mu_p, for a linear render value in [0, 1].
+double PhotonsPerPixel(const CameraNoiseConfig& config, double linear_value);
+
+/// What EMVA 1288's linear model predicts for the raw output of one pixel receiving `photons`
+/// (mu_p) per exposure, below saturation and clipping.
+struct EmvaPrediction {
+  double mean_dn = 0.0;       ///< mu_y = black level + K (eta mu_p + mu_I t) [DN]
+  double variance_dn2 = 0.0;  ///< sigma_y^2 = K^2 (sigma_d0^2 + mu_I t + eta mu_p) + 1/12 [DN^2]
+  /// SNR = eta mu_p / sqrt(sigma_d0^2 + mu_I t + 1/(12 K^2) + eta mu_p)
+  double snr = 0.0;
+};
+EmvaPrediction PredictEmva(const CameraNoiseConfig& config, double photons);
+
+/// One simulated exposure.
+struct CameraImage {
+  /// CV_16UC3, the ADC output y [DN] per channel, black level included (what EMVA 1288
+  /// describes); same size and BGR channel order as the render.
+  cv::Mat raw_dn;
+  /// CV_8UC3 BGR, what the estimator sees: black level subtracted, scaled to the ADC's full
+  /// range and encoded by output_gamma.
+  cv::Mat bgr;
+};
+
+/// The camera model for one configuration. Construction tabulates, for each of the 256 possible
+/// values of an 8-bit render, the exact distribution of the ADC output (Poisson photo-electrons
+/// and dark current, Gaussian read noise, full-well clip, gain, offset, rounding and ADC clip)
+/// as an alias table; Apply then draws every pixel with one 64-bit random number. All three
+/// channels share the sensor constants. Apply is a pure function of (render, config, stream).
+class LowLightCamera {
+ public:
+  /// Throws ConfigError when `config` is invalid.
+  explicit LowLightCamera(const CameraNoiseConfig& config);
+
+  /// `rendered_bgr`: CV_8UC3, sRGB-encoded render of the scene at its nominal lighting.
+  /// Throws std::invalid_argument for any other image type.
+  CameraImage Apply(const cv::Mat& rendered_bgr, RandomStream& stream) const;
+  /// The same, writing into `out`, whose buffers are reused when they already have the right
+  /// size and type: a loop that keeps them saves an allocation per frame.
+  void Apply(const cv::Mat& rendered_bgr, RandomStream& stream, CameraImage& out) const;
+
+  /// Probability of raw output `dn` for render value `code` (what the tables hold), for tests.
+  double OutputProbability(int code, int dn) const;
+
+  const CameraNoiseConfig& config() const { return config_; }
+
+ private:
+  struct Level {
+    std::uint32_t offset = 0;    ///< first entry of this level in keep_threshold_/alias_
+    std::uint32_t size = 0;      ///< number of DN values in the support
+    std::uint16_t first_dn = 0;  ///< DN of entry 0
+  };
+
+  CameraNoiseConfig config_;
+  std::array<Level, 256> levels_{};
+  std::vector<double> probability_;            ///< P(DN) over each level's support
+  std::vector<std::uint32_t> keep_threshold_;  ///< alias method: keep entry i if coin < this
+  std::vector<std::uint16_t> alias_;           ///< otherwise take this entry
+  std::vector<std::uint8_t> output_lut_;       ///< raw DN -> output code
+};
+
+}  // namespace dve

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <cstddef>
+
+#include "sim/random/random_stream.h"
+
+namespace dve {
+
+/// A standard normal drawn from `stream` with Marsaglia and Tsang's ziggurat (256 layers).
+///
+/// Exact like RandomStream::Normal (Box-Muller) but about five times cheaper, for the models
+/// that need one normal per pixel. Uses one 64-bit output per draw in 98.8 % of cases: the low
+/// 8 bits pick the layer, bit 8 the sign and the top 53 bits the position in the layer.
+double ZigguratNormal(RandomStream& stream);
+
+/// Fills `count` floats with standard normals, in order, as count calls of ZigguratNormal.
+void FillZigguratNormals(float* out, std::size_t count, RandomStream& stream);
+
+/// Where the ziggurat's tail begins (solved at first use; Marsaglia and Tsang give 3.6541528853610088).
+double ZigguratTailStart();
+
+}  // namespace dve

@@ -1,0 +1,194 @@
+#include "sim/sensors/low_light_camera.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace dve {
+namespace {
+
+struct Moments {
+  double mean = 0.0;
+  double variance = 0.0;
+};
+
+Moments RawMoments(const cv::Mat& raw) {
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(raw.reshape(1), mean, stddev);
+  return {mean[0], stddev[0] * stddev[0]};
+}
+
+bool SameBytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && a.isContinuous() && b.isContinuous() &&
+         std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
+}
+
+cv::Mat Uniform(int code, int rows = 480, int cols = 640) {
+  return cv::Mat(rows, cols, CV_8UC3, cv::Scalar(code, code, code));
+}
+
+// A long exposure, so that dark current (20 e-/s * 0.5 s = 10 e-) matters beside read noise.
+CameraNoiseConfig LongExposure() {
+  CameraNoiseConfig c;
+  c.exposure_s = 0.5;
+  return c;
+}
+
+TEST(LowLightCameraTest, DarkFrameMeanAndVarianceMatchEmva) {
+  for (const CameraNoiseConfig& config : {CameraNoiseConfig{}, LongExposure()}) {
+    const LowLightCamera camera(config);
+    RandomStream stream(11, "camera");
+    const Moments m = RawMoments(camera.Apply(Uniform(0), stream).raw_dn);
+    const EmvaPrediction p = PredictEmva(config, 0.0);
+    // 921600 values: the sampling error of the mean is sigma/960 and of the variance
+    // sqrt(2/921600) = 0.15 %. The 5 % of the issue covers what EMVA's linear model leaves
+    // out: quantisation adds 1/12 DN^2 only approximately (Sheppard; sigma_y >= 1.2 DN here)
+    // and the ADC clips at 0 (3.5 sigma below the mean at the preset).
+    EXPECT_NEAR(m.mean, p.mean_dn, 0.05 * p.mean_dn) << "exposure " << config.exposure_s;
+    EXPECT_NEAR(m.variance, p.variance_dn2, 0.05 * p.variance_dn2)
+        << "exposure " << config.exposure_s;
+  }
+}
+
+TEST(LowLightCameraTest, SnrAgainstSignalFollowsTheModel) {
+  const CameraNoiseConfig config;
+  const LowLightCamera camera(config);
+  RandomStream stream(12, "camera");
+  const double dark_mean = RawMoments(camera.Apply(Uniform(0), stream).raw_dn).mean;
+  // Codes from a few photo-electrons (read-noise limited) to about half the ADC range (shot
+  // noise limited), below where the top code clips the distribution.
+  for (const int code : {8, 20, 40, 70, 110, 160, 190}) {
+    const double photons = PhotonsPerPixel(config, SrgbToLinear(code / 255.0));
+    const Moments m = RawMoments(camera.Apply(Uniform(code, 200, 200), stream).raw_dn);
+    const double measured_snr = (m.mean - dark_mean) / std::sqrt(m.variance);
+    const double predicted_snr = PredictEmva(config, photons).snr;
+    // 120000 values per code: the SNR estimate scatters by about 0.3 %; 5 % leaves room for
+    // the approximate 1/12 DN^2 of quantisation.
+    EXPECT_NEAR(measured_snr, predicted_snr, 0.05 * predicted_snr)
+        << "code " << code << ", " << photons << " photons";
+  }
+}
+
+TEST(LowLightCameraTest, TablesHoldTheEmvaDistribution) {
+  const CameraNoiseConfig config;
+  const LowLightCamera camera(config);
+  for (int code = 0; code <= 190; code += 10) {
+    double total = 0, mean = 0, second = 0;
+    for (int dn = 0; dn <= config.adc_max_dn(); ++dn) {
+      const double p = camera.OutputProbability(code, dn);
+      total += p;
+      mean += p * dn;
+      second += p * dn * dn;
+    }
+    const EmvaPrediction e =
+        PredictEmva(config, PhotonsPerPixel(config, SrgbToLinear(code / 255.0)));
+    // The table is exact, so only EMVA's approximations remain: Sheppard's 1/12 DN^2 and the
+    // clip at 0 DN (both below 2 % at sigma_y >= 1.2 DN, 3.5 sigma above 0).
+    EXPECT_NEAR(total, 1.0, 1e-12) << "code " << code;  // normalised in double
+    EXPECT_NEAR(mean, e.mean_dn, 0.02 * e.mean_dn) << "code " << code;
+    EXPECT_NEAR(second - mean * mean, e.variance_dn2, 0.02 * e.variance_dn2) << "code " << code;
+  }
+}
+
+TEST(LowLightCameraTest, SampledHistogramMatchesTheTable) {
+  const LowLightCamera camera(CameraNoiseConfig{});
+  RandomStream stream(13, "camera");
+  for (const int code : {0, 100}) {
+    const cv::Mat raw = camera.Apply(Uniform(code), stream).raw_dn.reshape(1);
+    std::vector<double> counts(256, 0.0);
+    for (auto it = raw.begin<std::uint16_t>(); it != raw.end<std::uint16_t>(); ++it) ++counts[*it];
+    // Pearson chi-square over the bins with at least 20 expected counts (the rest pooled).
+    const double n = static_cast<double>(raw.total());
+    double chi2 = 0.0, pooled_observed = 0.0, pooled_expected = 0.0;
+    int bins = 0;
+    for (int dn = 0; dn < 256; ++dn) {
+      const double expected = n * camera.OutputProbability(code, dn);
+      if (expected < 20.0) {
+        pooled_observed += counts[dn];
+        pooled_expected += expected;
+        continue;
+      }
+      chi2 += (counts[dn] - expected) * (counts[dn] - expected) / expected;
+      ++bins;
+    }
+    if (pooled_expected > 0.0) {
+      chi2 += (pooled_observed - pooled_expected) * (pooled_observed - pooled_expected) /
+              std::max(pooled_expected, 1.0);
+      ++bins;
+    }
+    // chi-square with bins - 1 degrees of freedom: mean k, sd sqrt(2k); mean + 5 sd bounds it.
+    const double dof = bins - 1;
+    EXPECT_LT(chi2, dof + 5.0 * std::sqrt(2.0 * dof)) << "code " << code << ", " << bins << " bins";
+  }
+}
+
+TEST(LowLightCameraTest, DarkerScaleGivesLowerMean) {
+  cv::Mat gradient(240, 256, CV_8UC3);
+  for (int r = 0; r < gradient.rows; ++r) {
+    for (int c = 0; c < gradient.cols; ++c) gradient.at<cv::Vec3b>(r, c) = cv::Vec3b(c * 200 / 255, c * 200 / 255, c * 200 / 255);
+  }
+  std::vector<double> raw_above_dark;
+  double previous_shown = 1e9;
+  for (const double scale : {1.0, 0.1, 0.01}) {
+    CameraNoiseConfig config;
+    config.illuminance_scale = scale;
+    const LowLightCamera camera(config);
+    RandomStream stream(14, "camera");
+    const CameraImage image = camera.Apply(gradient, stream);
+    const double shown = cv::mean(image.bgr)[0];
+    EXPECT_LT(shown, previous_shown) << "scale " << scale;
+    previous_shown = shown;
+    raw_above_dark.push_back(RawMoments(image.raw_dn).mean - PredictEmva(config, 0.0).mean_dn);
+  }
+  // Below saturation the raw signal above the dark level is linear in the light: each tenfold
+  // darker scale divides it by 10 (the mean of 184320 values carries about 0.1 % noise at
+  // scale 0.01, where the signal is 2.2 DN; 3 % bounds it).
+  EXPECT_NEAR(raw_above_dark[0] / raw_above_dark[1], 10.0, 0.3);
+  EXPECT_NEAR(raw_above_dark[1] / raw_above_dark[2], 10.0, 0.3);
+}
+
+TEST(LowLightCameraTest, OutputSubtractsBlackLevelAndEncodesGamma) {
+  CameraNoiseConfig config;
+  config.read_noise_e = 0.0;
+  config.dark_current_e_per_s = 0.0;
+  config.white_photon_rate_per_s = 0.0;  // every pixel reads exactly the black level
+  const LowLightCamera camera(config);
+  RandomStream stream(15, "camera");
+  const CameraImage image = camera.Apply(Uniform(255, 4, 4), stream);
+  EXPECT_EQ(cv::countNonZero(image.raw_dn.reshape(1) != 4), 0);
+  EXPECT_EQ(cv::countNonZero(image.bgr.reshape(1)), 0);
+}
+
+TEST(LowLightCameraTest, SameSeedIsByteIdenticalAndAnotherStreamDiffers) {
+  cv::Mat render(48, 64, CV_8UC3);
+  RandomStream pattern(1, "pattern");
+  for (auto it = render.begin<cv::Vec3b>(); it != render.end<cv::Vec3b>(); ++it) {
+    for (int ch = 0; ch < 3; ++ch) (*it)[ch] = static_cast<std::uint8_t>(pattern.NextU64() & 0xFF);
+  }
+  const LowLightCamera camera(CameraNoiseConfig{});
+  RandomStream a(5, "camera"), b(5, "camera"), c(5, "camera_2");
+  const CameraImage ia = camera.Apply(render, a), ib = camera.Apply(render, b),
+                    ic = camera.Apply(render, c);
+  EXPECT_TRUE(SameBytes(ia.raw_dn, ib.raw_dn));
+  EXPECT_TRUE(SameBytes(ia.bgr, ib.bgr));
+  EXPECT_FALSE(SameBytes(ia.raw_dn, ic.raw_dn));
+}
+
+TEST(LowLightCameraTest, RejectsAnImageThatIsNotBgr8) {
+  const LowLightCamera camera(CameraNoiseConfig{});
+  RandomStream stream(1, "camera");
+  EXPECT_THROW(camera.Apply(cv::Mat(4, 4, CV_32FC1), stream), std::invalid_argument);
+}
+
+TEST(LowLightCameraTest, RejectsAnInvalidConfig) {
+  CameraNoiseConfig config;
+  config.quantum_efficiency = 1.5;
+  EXPECT_THROW(LowLightCamera{config}, ConfigError);
+}
+
+}  // namespace
+}  // namespace dve

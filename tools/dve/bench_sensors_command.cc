@@ -1,0 +1,112 @@
+// `dve bench sensors`: the camera and depth models on one 640x480 frame, on one core.
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "sim/sensors/d435_depth.h"
+#include "sim/sensors/low_light_camera.h"
+#include "tools/dve/commands.h"
+
+namespace dve::cli {
+namespace {
+
+/// A room seen level from 1.2 m above the floor: floor, left wall, back wall at 4 m and a box
+/// at 2 m, so that the depth model meets grazing angles and discontinuities as it would in a
+/// render. Colour: a checker texture per surface.
+void SyntheticRoom(const CameraIntrinsics& k, cv::Mat& bgr, cv::Mat& depth) {
+  bgr.create(k.height_px, k.width_px, CV_8UC3);
+  depth.create(k.height_px, k.width_px, CV_32FC1);
+  for (int r = 0; r < k.height_px; ++r) {
+    for (int c = 0; c < k.width_px; ++c) {
+      const double x = (c - k.cx) / k.fx, y = (r - k.cy) / k.fy;
+      double z = 4.0;
+      int surface = 0;
+      if (y > 0.0 && 1.2 / y < z) z = 1.2 / y, surface = 1;
+      if (x < 0.0 && -1.5 / x < z) z = -1.5 / x, surface = 2;
+      if (std::fabs(x * 2.0) < 0.4 && y * 2.0 > -0.3 && y * 2.0 < 0.5) z = 2.0, surface = 3;
+      const double u = x * z, v = y * z;
+      const bool checker = (int(std::floor(u * 4.0)) + int(std::floor(v * 4.0)) + int(z * 4.0)) % 2;
+      const int shade = 60 + 40 * surface + (checker ? 50 : 0);
+      bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(shade, shade * 9 / 10, shade * 8 / 10);
+      depth.at<float>(r, c) = static_cast<float>(z);
+    }
+  }
+}
+
+/// CPU time of this thread [ms]: on a shared machine it leaves out the time the thread waits
+/// for a core, which wall time does not.
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double MedianMs(std::vector<double> ms) {
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace
+
+void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
+  CLI::App* command = BenchGroup(app).add_subcommand(
+      "sensors", "Low-light camera plus D435 depth model on one 640x480 frame, on one core");
+  auto frames = std::make_shared<int>(50);
+  auto target_ms = std::make_shared<double>(5.0);
+  command->add_option("--frames", *frames, "Frames to time (the median is reported)")
+      ->check(CLI::Range(1, 100000));
+  command->add_option("--target-ms", *target_ms,
+                      "Exit 1 when the median camera + depth time exceeds this [ms]");
+  command->callback([frames, target_ms, &exit_code] {
+    cv::setNumThreads(1);
+    CameraIntrinsics k;
+    k.fx = k.fy = 384.21;  // D435 depth at 640x480
+    cv::Mat render, truth;
+    SyntheticRoom(k, render, truth);
+    const LowLightCamera camera(CameraNoiseConfig{});
+    const D435DepthModel depth(DepthNoiseConfig{});
+    RandomStream camera_stream(1, "camera"), depth_stream(1, "depth"), baseline_stream(1, "base");
+    std::vector<double> camera_ms, depth_ms, total_ms, baseline_ms, wall_ms;
+    cv::Mat noise(truth.size(), CV_32FC1);
+    // Output buffers kept across frames, as a loop keeps them.
+    CameraImage image;
+    cv::Mat measured;
+    using Clock = std::chrono::steady_clock;
+    for (int i = 0; i < *frames; ++i) {
+      // Baseline: OpenCV filling one depth frame with Gaussian noise (cv::randn).
+      cv::theRNG().state = baseline_stream.NextU64();
+      double t0 = ThreadCpuMs();
+      cv::randn(noise, 0.0, 1.0);
+      baseline_ms.push_back(ThreadCpuMs() - t0);
+      const auto wall0 = Clock::now();
+      t0 = ThreadCpuMs();
+      camera.Apply(render, camera_stream, image);
+      const double t1 = ThreadCpuMs();
+      depth.Apply(truth, k, depth_stream, measured, nullptr);
+      const double t2 = ThreadCpuMs();
+      wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - wall0).count());
+      camera_ms.push_back(t1 - t0);
+      depth_ms.push_back(t2 - t1);
+      total_ms.push_back(t2 - t0);
+    }
+    const double total = MedianMs(total_ms), baseline = MedianMs(baseline_ms);
+    std::printf("sensors: %d frames of 640x480, one thread (median CPU time)\n", *frames);
+    std::printf("  camera model   %7.3f ms\n", MedianMs(camera_ms));
+    std::printf("  depth model    %7.3f ms\n", MedianMs(depth_ms));
+    std::printf("  camera + depth %7.3f ms  (target <= %.3g ms: %s)\n", total, *target_ms,
+                total <= *target_ms ? "met" : "MISSED");
+    std::printf("  wall time of camera + depth %.3f ms (includes waiting for a core)\n",
+                MedianMs(wall_ms));
+    std::printf("  baseline cv::randn on one 640x480 float frame %.3f ms; camera + depth = %.1fx\n",
+                baseline, total / baseline);
+    exit_code = total <= *target_ms ? kExitSuccess : kExitCriteriaFailed;
+  });
+}
+
+}  // namespace dve::cli
