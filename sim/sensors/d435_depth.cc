@@ -96,7 +96,40 @@ struct Scratch {
   cv::Mat white, smooth, near_depth, far_depth, no_return_as_far;
   std::vector<double> xs, ys;
   std::vector<float> measured_row;
+  std::vector<double> grazing_row;
 };
+
+/// For pixel c of a row: the dot product of the surface normal with the pixel's ray, and the
+/// product of their squared norms. The normal is the cross product of the chords between the
+/// back-projected left/right and up/down neighbours.
+struct NormalAndRay {
+  double dot = 0.0;
+  double norms_sq = 0.0;
+};
+inline NormalAndRay SurfaceNormalAndRay(const float* z_up, const float* z_row, const float* z_down,
+                                        const double* xs, double yu, double yc, double yd, int c) {
+  const double zl = z_row[c - 1], zr = z_row[c + 1], zu = z_up[c], zd = z_down[c];
+  const double xl = xs[c - 1], xr = xs[c + 1], xc = xs[c];
+  const double au_x = xr * zr - xl * zl, au_y = yc * (zr - zl), au_z = zr - zl;
+  const double av_x = xc * (zd - zu), av_y = yd * zd - yu * zu, av_z = zd - zu;
+  const double n_x = au_y * av_z - au_z * av_y;
+  const double n_y = au_z * av_x - au_x * av_z;
+  const double n_z = au_x * av_y - au_y * av_x;
+  return {n_x * xc + n_y * yc + n_z,
+          (n_x * n_x + n_y * n_y + n_z * n_z) * (xc * xc + yc * yc + 1.0)};
+}
+
+/// Step 2's test for the inner pixels 1 .. n-2 of one row, branch-free so that it vectorises:
+/// out[c] > 0 when the angle between normal and ray exceeds the start angle, compared as
+/// squares (cos^2 start |n|^2 |ray|^2 - (n . ray)^2) so that no square root is needed. Pixels
+/// with a neighbour that has no return get a meaningless value; the caller checks them.
+void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const double* xs,
+                double yu, double yc, double yd, double cos_start_sq, int n, double* out) {
+  for (int c = 1; c + 1 < n; ++c) {
+    const NormalAndRay nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
+    out[c] = cos_start_sq * nr.norms_sq - nr.dot * nr.dot;
+  }
+}
 
 }  // namespace
 
@@ -160,6 +193,8 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   const double jump = config_.edge_jump_fraction;
   scratch.measured_row.resize(cols);
   float* const measured_row = scratch.measured_row.data();
+  scratch.grazing_row.resize(cols);
+  double* const grazing_row = scratch.grazing_row.data();
 
   for (int r = 0; r < rows; ++r) {
     const float* z_row = true_depth.ptr<float>(r);
@@ -174,6 +209,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     const double yc = ys[r];
     const double yu = ys[std::max(r - 1, 0)], yd = ys[std::min(r + 1, rows - 1)];
     measure.Row(z_row, n_row, cols, measured_row);
+    if (inner_row) GrazingRow(z_up, z_row, z_down, xs, yu, yc, yd, cos_start_sq, cols, grazing_row);
     for (int c = 0; c < cols; ++c) {
       const double z_true = z_row[c];
       if (!(z_true > 0.0)) {
@@ -192,27 +228,14 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
           outcome = DepthPixelFate::kFlyingPixel;
           z = z_near + (u - p_drop) / p_fly * (z_far - z_near);
         }
-      } else if (inner_row && c > 0 && c + 1 < cols) {
-        // 2. Grazing angle: the normal is the cross product of the chords between the
-        // back-projected left/right and up/down neighbours; the test compares squares, so the
-        // common case needs no square root.
-        const double zl = z_row[c - 1], zr = z_row[c + 1], zu = z_up[c], zd = z_down[c];
-        if (zl > 0.0 && zr > 0.0 && zu > 0.0 && zd > 0.0) {
-          const double xl = xs[c - 1], xr = xs[c + 1], xc = xs[c];
-          const double au_x = xr * zr - xl * zl, au_y = yc * (zr - zl), au_z = zr - zl;
-          const double av_x = xc * (zd - zu), av_y = yd * zd - yu * zu, av_z = zd - zu;
-          const double n_x = au_y * av_z - au_z * av_y;
-          const double n_y = au_z * av_x - au_x * av_z;
-          const double n_z = au_x * av_y - au_y * av_x;
-          const double n_dot_ray = n_x * xc + n_y * yc + n_z;
-          const double n_sq = n_x * n_x + n_y * n_y + n_z * n_z;
-          const double ray_sq = xc * xc + yc * yc + 1.0;
-          if (n_dot_ray * n_dot_ray < cos_start_sq * n_sq * ray_sq) {
-            const double angle = std::acos(std::fabs(n_dot_ray) / std::sqrt(n_sq * ray_sq));
-            if (stream.Uniform01() < (angle - start_rad) / grazing_span_rad) {
-              outcome = DepthPixelFate::kGrazingHole;
-            }
-          }
+      } else if (inner_row && c > 0 && c + 1 < cols && grazing_row[c] > 0.0 &&
+                 z_row[c - 1] > 0.0f && z_row[c + 1] > 0.0f && z_up[c] > 0.0f &&
+                 z_down[c] > 0.0f) {
+        // 2. Grazing angle (the row was tested by GrazingRow; this pixel is beyond the start).
+        const NormalAndRay nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
+        const double angle = std::acos(std::fabs(nr.dot) / std::sqrt(nr.norms_sq));
+        if (stream.Uniform01() < (angle - start_rad) / grazing_span_rad) {
+          outcome = DepthPixelFate::kGrazingHole;
         }
       }
       // 3. and 5. Noise and quantisation: done for the row above, again for a flying pixel.
