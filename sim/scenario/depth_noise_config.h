@@ -37,8 +37,8 @@ struct DepthNoiseConfig {
   /// Probability that a discontinuity pixel is a flying pixel, its depth drawn uniformly between
   /// the fore- and background (assumption; the rest keep their own depth).
   double flying_pixel_probability = 0.3;
-  /// Surfaces seen at a larger angle between ray and normal start to lose depth; the hole
-  /// probability rises linearly from 0 here to 1 at 90 deg (assumption).
+  /// Surfaces seen at a larger angle between ray and normal start to lose depth: the hole
+  /// probability is 1 - cos(angle) / cos(start), from 0 here to 1 at 90 deg (assumption).
   double grazing_hole_start_deg = 70.0;
 
   template <class Archive>

@@ -163,8 +163,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   }
   cv::erode(scratch.no_return_as_far, near_depth, cv::Mat());
 
-  out.create(true_depth.size(), CV_32FC1);
-  out.setTo(0.0f);
+  out.create(true_depth.size(), CV_32FC1);  // every pixel is written below
   cv::Mat local_fate;
   cv::Mat& fate = fate_out != nullptr ? *fate_out : local_fate;
   fate.create(true_depth.size(), CV_8UC1);
@@ -187,10 +186,13 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   const double start_rad = config_.grazing_hole_start_deg * kDegToRad;
   const double cos_start = std::cos(start_rad);
   const double cos_start_sq = cos_start * cos_start;
-  const double grazing_span_rad = (90.0 - config_.grazing_hole_start_deg) * kDegToRad;
   const double p_drop = config_.edge_dropout_probability;
   const double p_fly = config_.flying_pixel_probability;
   const double jump = config_.edge_jump_fraction;
+  // RandomStream::Uniform01, inline.
+  const auto uniform = [&stream] {
+    return static_cast<double>(static_cast<std::int64_t>(stream.NextU64() >> 11)) * 0x1.0p-53;
+  };
   scratch.measured_row.resize(cols);
   float* const measured_row = scratch.measured_row.data();
   scratch.grazing_row.resize(cols);
@@ -214,6 +216,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
       const double z_true = z_row[c];
       if (!(z_true > 0.0)) {
         f_row[c] = std::uint8_t(DepthPixelFate::kNoReturn);
+        o_row[c] = 0.0f;
         continue;
       }
       double z = z_true;
@@ -221,7 +224,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
       const double z_near = near_row[c], z_far = far_row[c];
       if (z_far - z_near > jump * z_near) {
         // 1. Discontinuity.
-        const double u = stream.Uniform01();
+        const double u = uniform();
         if (u < p_drop) {
           outcome = DepthPixelFate::kEdgeDropout;
         } else if (u < p_drop + p_fly) {
@@ -231,10 +234,12 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
       } else if (inner_row && c > 0 && c + 1 < cols && grazing_row[c] > 0.0 &&
                  z_row[c - 1] > 0.0f && z_row[c + 1] > 0.0f && z_up[c] > 0.0f &&
                  z_down[c] > 0.0f) {
-        // 2. Grazing angle (the row was tested by GrazingRow; this pixel is beyond the start).
+        // 2. Grazing angle (the row was tested by GrazingRow; this pixel is beyond the start):
+        // a hole when u < 1 - cos(angle) / cos(start), i.e. |n . ray| < (1 - u) cos(start)
+        // |n| |ray|, compared as squares.
         const NormalAndRay nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
-        const double angle = std::acos(std::fabs(nr.dot) / std::sqrt(nr.norms_sq));
-        if (stream.Uniform01() < (angle - start_rad) / grazing_span_rad) {
+        const double keep = 1.0 - uniform();
+        if (nr.dot * nr.dot < keep * keep * cos_start_sq * nr.norms_sq) {
           outcome = DepthPixelFate::kGrazingHole;
         }
       }
@@ -250,9 +255,9 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
         }
       }
       f_row[c] = std::uint8_t(outcome);
-      if (outcome == DepthPixelFate::kValid || outcome == DepthPixelFate::kFlyingPixel) {
-        o_row[c] = static_cast<float>(z_measured);
-      }
+      const bool valid =
+          outcome == DepthPixelFate::kValid || outcome == DepthPixelFate::kFlyingPixel;
+      o_row[c] = valid ? static_cast<float>(z_measured) : 0.0f;
     }
   }
 }

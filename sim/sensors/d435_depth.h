@@ -24,9 +24,9 @@ enum class DepthPixelFate : unsigned char {
 ///   1. discontinuities (3x3 neighbourhood spanning more than edge_jump_fraction of its nearest
 ///      depth): dropout with edge_dropout_probability, else a flying pixel (depth uniform
 ///      between the nearest and farthest neighbour) with flying_pixel_probability;
-///   2. grazing angles: the angle between the pixel's ray and the surface normal (from the
-///      depth image's neighbours) beyond grazing_hole_start_deg makes a hole with a probability
-///      rising linearly to 1 at 90 deg;
+///   2. grazing angles: where the angle between the pixel's ray and the surface normal (from
+///      the depth image's neighbours) exceeds grazing_hole_start_deg, a hole with probability
+///      1 - cos(angle) / cos(start): 0 at the start angle, 1 at 90 deg;
 ///   3. disparity noise: d = fx B / z + subpixel_sigma_px * n, n a unit-variance Gaussian field
 ///      smoothed with correlation_length_px, d quantised to disparity_step_px, z = fx B / d;
 ///   4. invalid (0) when the measured z is outside [min_range_m, max_range_m], or in the left

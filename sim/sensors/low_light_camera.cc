@@ -115,40 +115,43 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config) : config_(config
     int last = static_cast<int>(pmf.size()) - 1;
     while (pmf[last] == 0.0) --last;
     Level& level = levels_[code];
-    level.offset = static_cast<std::uint32_t>(probability_.size());
-    level.size = static_cast<std::uint32_t>(last - first + 1);
+    level.probability_offset = static_cast<std::uint32_t>(probability_.size());
+    level.support = static_cast<std::uint32_t>(last - first + 1);
     level.first_dn = static_cast<std::uint16_t>(first);
+    probability_.insert(probability_.end(), pmf.begin() + first, pmf.begin() + last + 1);
 
-    // Vose's alias method over the support.
-    const int n = static_cast<int>(level.size);
-    std::vector<double> scaled(n);
+    // Vose's alias method over the support padded to a power of two n (padding has
+    // probability 0), so that the low bits of a random word pick an entry exactly.
+    int n = 1;
+    while (n < static_cast<int>(level.support)) n *= 2;
+    level.entry_offset = static_cast<std::uint32_t>(entries_.size());
+    level.index_mask = static_cast<std::uint32_t>(n - 1);
+    std::vector<double> scaled(n, 0.0);
     std::vector<int> small;
     std::vector<int> large;
     for (int i = 0; i < n; ++i) {
-      scaled[i] = pmf[first + i] * n;
+      if (i < static_cast<int>(level.support)) scaled[i] = pmf[first + i] * n;
       (scaled[i] < 1.0 ? small : large).push_back(i);
     }
-    std::vector<std::uint32_t> keep(n, 0xFFFFFFFFu);
-    std::vector<std::uint16_t> alias(n);
-    for (int i = 0; i < n; ++i) alias[i] = static_cast<std::uint16_t>(i);
+    // Entries left on either list at the end hold probability 1 up to rounding: they keep
+    // themselves.
+    std::vector<AliasEntry> entries(n);
+    for (int i = 0; i < n; ++i) {
+      entries[i].dn = entries[i].alias_dn = static_cast<std::uint16_t>(first + i);
+    }
     while (!small.empty() && !large.empty()) {
       const int s = small.back();
       small.pop_back();
       const int l = large.back();
-      keep[s] = static_cast<std::uint32_t>(std::min(scaled[s] * 0x1.0p32, 4294967295.0));
-      alias[s] = static_cast<std::uint16_t>(l);
+      entries[s].keep = static_cast<std::uint32_t>(std::min(scaled[s] * 0x1.0p32, 4294967295.0));
+      entries[s].alias_dn = static_cast<std::uint16_t>(first + l);
       scaled[l] -= 1.0 - scaled[s];
       if (scaled[l] < 1.0) {
         large.pop_back();
         small.push_back(l);
       }
     }
-    // Entries left on either list hold probability 1 up to rounding: they keep themselves.
-    for (int i = 0; i < n; ++i) {
-      probability_.push_back(pmf[first + i]);
-      keep_threshold_.push_back(keep[i]);
-      alias_.push_back(alias[i]);
-    }
+    entries_.insert(entries_.end(), entries.begin(), entries.end());
   }
 
   const int max_dn = config_.adc_max_dn();
@@ -164,8 +167,8 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config) : config_(config
 double LowLightCamera::OutputProbability(int code, int dn) const {
   const Level& level = levels_.at(code);
   const int i = dn - level.first_dn;
-  if (i < 0 || i >= static_cast<int>(level.size)) return 0.0;
-  return probability_[level.offset + i];
+  if (i < 0 || i >= static_cast<int>(level.support)) return 0.0;
+  return probability_[level.probability_offset + i];
 }
 
 CameraImage LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream) const {
@@ -187,26 +190,35 @@ void LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream,
   // alias its state and force it through memory on every draw.
   RandomStream local = stream;
   const Level* levels = levels_.data();
-  const std::uint32_t* keep_threshold = keep_threshold_.data();
-  const std::uint16_t* alias = alias_.data();
+  const AliasEntry* entries = entries_.data();
   const std::uint8_t* output_lut = output_lut_.data();
+  // One value from 32 random bits: the low bits pick an entry of the level's power-of-two
+  // table, the remaining high bits are the coin (at least 20 of them, as the table has at most
+  // 4096 entries).
+  const auto draw = [&](std::uint8_t code, std::uint32_t bits) {
+    const Level& level = levels[code];
+    const AliasEntry& entry = entries[level.entry_offset + (bits & level.index_mask)];
+    // Select without a branch: the coin is random, so a branch would often mispredict.
+    const std::uint32_t keep_mask = 0u - static_cast<std::uint32_t>((bits & ~level.index_mask) < entry.keep);
+    return static_cast<std::uint16_t>((entry.dn & keep_mask) | (entry.alias_dn & ~keep_mask));
+  };
   for (int row = 0; row < rendered_bgr.rows; ++row) {
     const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);
     std::uint16_t* raw = out.raw_dn.ptr<std::uint16_t>(row);
     std::uint8_t* shown = out.bgr.ptr<std::uint8_t>(row);
-    for (int i = 0; i < values_per_row; ++i) {
-      const Level& level = levels[in[i]];
+    int i = 0;
+    for (; i + 1 < values_per_row; i += 2) {
       const std::uint64_t bits = local.NextU64();
-      // High 32 bits pick an entry (multiply-shift), low 32 bits are the coin.
-      const auto entry = static_cast<std::uint32_t>(((bits >> 32) * level.size) >> 32);
-      const std::uint32_t index = level.offset + entry;
-      // Select without a branch: the coin is random, so a branch would often mispredict.
-      const std::uint32_t keep_mask =
-          0u - static_cast<std::uint32_t>(static_cast<std::uint32_t>(bits) < keep_threshold[index]);
-      const std::uint32_t chosen = (entry & keep_mask) | (alias[index] & ~keep_mask);
-      const auto dn = static_cast<std::uint16_t>(level.first_dn + chosen);
-      raw[i] = dn;
-      shown[i] = output_lut[dn];
+      const std::uint16_t a = draw(in[i], static_cast<std::uint32_t>(bits));
+      const std::uint16_t b = draw(in[i + 1], static_cast<std::uint32_t>(bits >> 32));
+      raw[i] = a;
+      raw[i + 1] = b;
+      shown[i] = output_lut[a];
+      shown[i + 1] = output_lut[b];
+    }
+    if (i < values_per_row) {
+      raw[i] = draw(in[i], static_cast<std::uint32_t>(local.NextU64()));
+      shown[i] = output_lut[raw[i]];
     }
   }
   stream = local;

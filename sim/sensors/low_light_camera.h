@@ -42,7 +42,7 @@ struct CameraImage {
 /// The camera model for one configuration. Construction tabulates, for each of the 256 possible
 /// values of an 8-bit render, the exact distribution of the ADC output (Poisson photo-electrons
 /// and dark current, Gaussian read noise, full-well clip, gain, offset, rounding and ADC clip)
-/// as an alias table; Apply then draws every pixel with one 64-bit random number. All three
+/// as an alias table; Apply then draws every value with 32 random bits. All three
 /// channels share the sensor constants. Apply is a pure function of (render, config, stream).
 class LowLightCamera {
  public:
@@ -63,16 +63,24 @@ class LowLightCamera {
 
  private:
   struct Level {
-    std::uint32_t offset = 0;    ///< first entry of this level in keep_threshold_/alias_
-    std::uint32_t size = 0;      ///< number of DN values in the support
-    std::uint16_t first_dn = 0;  ///< DN of entry 0
+    std::uint32_t entry_offset = 0;        ///< first alias entry of this level
+    std::uint32_t index_mask = 0;          ///< alias table size - 1 (a power of two - 1)
+    std::uint32_t probability_offset = 0;  ///< first entry in probability_
+    std::uint32_t support = 0;             ///< number of DN values with non-zero probability
+    std::uint16_t first_dn = 0;            ///< smallest DN with non-zero probability
+  };
+  /// Alias method: with the entry picked uniformly, output dn if the coin is below keep
+  /// (a fraction of 2^32), else alias_dn.
+  struct AliasEntry {
+    std::uint32_t keep = 0;
+    std::uint16_t dn = 0;
+    std::uint16_t alias_dn = 0;
   };
 
   CameraNoiseConfig config_;
   std::array<Level, 256> levels_{};
-  std::vector<double> probability_;            ///< P(DN) over each level's support
-  std::vector<std::uint32_t> keep_threshold_;  ///< alias method: keep entry i if coin < this
-  std::vector<std::uint16_t> alias_;           ///< otherwise take this entry
+  std::vector<double> probability_;  ///< P(DN) over each level's support
+  std::vector<AliasEntry> entries_;
   std::vector<std::uint8_t> output_lut_;       ///< raw DN -> output code
 };
 

@@ -114,7 +114,23 @@ double ZigguratNormal(RandomStream& stream) { return Draw(Table(), stream); }
 
 void FillZigguratNormals(float* out, std::size_t count, RandomStream& stream) {
   const Ziggurat& z = Table();
-  for (std::size_t i = 0; i < count; ++i) out[i] = static_cast<float>(Draw(z, stream));
+  // Two draws per 64-bit word: each half keeps the layer (low 8 bits) and sign (bit 8) where
+  // the 64-bit form has them and moves its top 23 bits to the top of the position field,
+  // which is all the resolution a float can hold.
+  const auto widen = [](std::uint32_t half) {
+    return (static_cast<std::uint64_t>(half >> 9) << 41) | (half & 0x1FFu);
+  };
+  const auto draw = [&](std::uint64_t bits) {
+    double x = 0.0;
+    return static_cast<float>(FastAttempt(z, bits, x) ? x : SlowDraw(z, bits, stream));
+  };
+  std::size_t i = 0;
+  for (; i + 1 < count; i += 2) {
+    const std::uint64_t bits = stream.NextU64();
+    out[i] = draw(widen(static_cast<std::uint32_t>(bits)));
+    out[i + 1] = draw(widen(static_cast<std::uint32_t>(bits >> 32)));
+  }
+  if (i < count) out[i] = static_cast<float>(Draw(z, stream));
 }
 
 }  // namespace dve

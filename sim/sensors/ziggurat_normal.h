@@ -13,7 +13,8 @@ namespace dve {
 /// 8 bits pick the layer, bit 8 the sign and the top 53 bits the position in the layer.
 double ZigguratNormal(RandomStream& stream);
 
-/// Fills `count` floats with standard normals, in order, as count calls of ZigguratNormal.
+/// Fills `count` floats with standard normals: the same ziggurat, with two draws from each
+/// 64-bit output (23 bits of position in the layer each, the resolution of a float).
 void FillZigguratNormals(float* out, std::size_t count, RandomStream& stream);
 
 /// Where the ziggurat's tail begins (solved at first use; Marsaglia and Tsang give 3.6541528853610088).

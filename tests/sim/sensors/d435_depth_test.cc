@@ -177,9 +177,9 @@ TEST(D435DepthTest, GrazingSurfacesHaveHoles) {
 
   model.Apply(TiltedPlane(k, 80.0), k, stream, &fate);
   // Along the centre row the ray (x, 0, 1) meets the plane's normal (0, sin 80, cos 80) at
-  // acos(cos 80 / sqrt(1 + x^2)): 80 deg at the centre, 82.3 deg at the sides. The expected
-  // hole fraction is the mean of (angle - 70) / 20 over the row; 640 Bernoulli draws scatter
-  // by at most sqrt(0.25 / 640) = 0.02, and 0.06 is 3 of them.
+  // cos(angle) = cos 80 / sqrt(1 + x^2): 80 deg at the centre, 82.3 deg at the sides. The
+  // expected hole fraction is the mean of 1 - cos(angle) / cos 70 over the row; 640 Bernoulli
+  // draws scatter by at most sqrt(0.25 / 640) = 0.02, and 0.06 is 3 of them.
   const double kPi = 3.14159265358979323846;
   const int centre_row = 240;
   int holes = 0;
@@ -187,8 +187,8 @@ TEST(D435DepthTest, GrazingSurfacesHaveHoles) {
   for (int c = 0; c < fate.cols; ++c) {
     holes += fate.at<std::uint8_t>(centre_row, c) == std::uint8_t(DepthPixelFate::kGrazingHole);
     const double x = (c - k.cx) / k.fx;
-    const double angle_deg = std::acos(std::cos(80.0 * kPi / 180.0) / std::hypot(1.0, x)) * 180.0 / kPi;
-    expected += (angle_deg - 70.0) / 20.0 / fate.cols;
+    const double cos_angle = std::cos(80.0 * kPi / 180.0) / std::hypot(1.0, x);
+    expected += (1.0 - cos_angle / std::cos(70.0 * kPi / 180.0)) / fate.cols;
   }
   EXPECT_NEAR(holes / 640.0, expected, 0.06);
 }

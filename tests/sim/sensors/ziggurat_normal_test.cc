@@ -14,13 +14,10 @@ TEST(ZigguratNormalTest, SolvedTailStartMatchesMarsagliaAndTsang) {
   EXPECT_NEAR(ZigguratTailStart(), 3.6541528853610088, 1e-9);
 }
 
-TEST(ZigguratNormalTest, MomentsAndTailsMatchTheStandardNormal) {
-  RandomStream stream(7, "ziggurat_test");
-  constexpr int kDraws = 4'000'000;
+void CheckMomentsAndTails(const std::vector<double>& draws) {
   double sum = 0, sum2 = 0, sum4 = 0;
   int beyond_1 = 0, beyond_3 = 0, beyond_tail = 0;
-  for (int i = 0; i < kDraws; ++i) {
-    const double x = ZigguratNormal(stream);
+  for (const double x : draws) {
     sum += x;
     sum2 += x * x;
     sum4 += x * x * x * x;
@@ -28,7 +25,7 @@ TEST(ZigguratNormalTest, MomentsAndTailsMatchTheStandardNormal) {
     beyond_3 += std::fabs(x) > 3.0;
     beyond_tail += std::fabs(x) > 3.6541528853610088;
   }
-  const double n = kDraws;
+  const double n = static_cast<double>(draws.size());
   const double mean = sum / n;
   // Bounds are 5 standard errors of each estimate under N(0, 1): sd(mean) = 1/sqrt(n),
   // sd(m2) = sqrt(2/n), sd(m4) = sqrt(96/n), sd(count fraction) = sqrt(p(1-p)/n).
@@ -41,6 +38,20 @@ TEST(ZigguratNormalTest, MomentsAndTailsMatchTheStandardNormal) {
   expect_fraction(beyond_1, std::erfc(1.0 / std::sqrt(2.0)));
   expect_fraction(beyond_3, std::erfc(3.0 / std::sqrt(2.0)));
   expect_fraction(beyond_tail, std::erfc(3.6541528853610088 / std::sqrt(2.0)));
+}
+
+TEST(ZigguratNormalTest, MomentsAndTailsMatchTheStandardNormal) {
+  RandomStream stream(7, "ziggurat_test");
+  std::vector<double> draws(4'000'000);
+  for (double& x : draws) x = ZigguratNormal(stream);
+  CheckMomentsAndTails(draws);
+}
+
+TEST(ZigguratNormalTest, FloatFillMatchesTheStandardNormal) {
+  RandomStream stream(8, "ziggurat_test");
+  std::vector<float> floats(4'000'001);  // odd, so the last single draw is used too
+  FillZigguratNormals(floats.data(), floats.size(), stream);
+  CheckMomentsAndTails(std::vector<double>(floats.begin(), floats.end()));
 }
 
 TEST(ZigguratNormalTest, SameStreamGivesSameDraws) {
