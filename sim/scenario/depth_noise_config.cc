@@ -4,6 +4,7 @@ namespace dve {
 
 void DepthNoiseConfig::Validate() const {
   RequireInRange("baseline_m", baseline_m, 1e-3, 10.0);
+  RequireInRange("stereo_focal_px", stereo_focal_px, 1.0, 1e5);
   RequireInRange("subpixel_sigma_px", subpixel_sigma_px, 0.0, 10.0);
   RequireInRange("disparity_step_px", disparity_step_px, 0.0, 1.0);
   RequireInRange("depth_unit_m", depth_unit_m, 1e-6, 0.1);

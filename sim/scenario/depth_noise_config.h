@@ -6,19 +6,25 @@ namespace dve {
 
 /// Intel RealSense D435 depth model, applied to the true (rendered) depth image.
 ///
-/// The depth image is treated as seen by the left imager of a stereo pair with baseline
-/// baseline_m and the image's own focal length fx: noise lives in disparity d = fx * B / z, so
-/// sigma_z = z^2 * subpixel_sigma_px / (fx * B). Defaults: the D435 (B = 50 mm, Intel's
-/// recommended subpixel figure 0.08 px, 1/32 px disparity steps, 1 mm depth unit); research
-/// notes, section 4.
+/// Noise lives in the disparity of the stereo pair, d = f B / z with the stereo imagers' focal
+/// length f = stereo_focal_px and baseline B, so sigma_z = z^2 * subpixel_sigma_px / (f B),
+/// whatever the resolution of the registered image. The invalid band at the left edge spans
+/// the angle B / z, i.e. fx B / z pixels of the registered image (fx its own focal length).
+/// Defaults: the D435 (B = 50 mm, 640x480 depth mode f = 384.2 px, Intel's recommended
+/// subpixel figure 0.08 px, 1/32 px disparity steps, 1 mm depth unit); research notes,
+/// section 4.
 struct DepthNoiseConfig {
   double baseline_m = 0.05;          ///< stereo baseline B [m]
+  /// Focal length of the stereo imagers [px]: the D435's 640x480 depth mode, measured on one
+  /// unit (realsense-ros #2788).
+  double stereo_focal_px = 384.2;
   double subpixel_sigma_px = 0.08;   ///< disparity noise sigma_d [px]
   double disparity_step_px = 1.0 / 32.0;  ///< subpixel resolution of the matcher [px] (0: none)
   double depth_unit_m = 0.001;       ///< depth quantisation step [m]
-  /// Nearest valid depth [m]: the D435's MinZ = f B / 126 px at 848x480 (126 px disparity
-  /// search), 0.17 m. The paper trusts the D435 from 0.75 m; set 0.75 for its reliable range.
-  double min_range_m = 0.17;
+  /// Nearest valid depth [m]: the D435's MinZ = f B / 126 px (126 px disparity search), 0.15 m
+  /// at 640x480 and 0.17 m at 848x480. The paper trusts the D435 from 0.75 m; set 0.75 for its
+  /// reliable range.
+  double min_range_m = 0.15;
   /// Farthest valid depth [m]: the paper's reliable range ends at 6.0 m (the device reports
   /// farther, with sigma_z above 0.13 m).
   double max_range_m = 6.0;
@@ -44,6 +50,7 @@ struct DepthNoiseConfig {
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("baseline_m", baseline_m);
+    a.Field("stereo_focal_px", stereo_focal_px);
     a.Field("subpixel_sigma_px", subpixel_sigma_px);
     a.Field("disparity_step_px", disparity_step_px);
     a.Field("depth_unit_m", depth_unit_m);

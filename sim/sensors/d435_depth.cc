@@ -26,7 +26,7 @@ inline double RoundNearest(double x) {
 /// Steps 3 and 5 of the model for one pixel: disparity noise, subpixel and depth quantisation.
 /// A pixel with no return (z = 0) gives an infinite disparity and so 0.
 struct Measurement {
-  double fb;        ///< fx B [px m]
+  double fb;        ///< f B of the stereo pair [px m]
   double sigma_d;   ///< disparity noise [px]
   double step;      ///< disparity step [px], 0 for none
   double inv_step;  ///< 1 / step
@@ -72,8 +72,8 @@ D435DepthModel::D435DepthModel(const DepthNoiseConfig& config) : config_(config)
   }
 }
 
-double D435DepthModel::DepthSigma(double z, double fx) const {
-  return z * z * config_.subpixel_sigma_px / (fx * config_.baseline_m);
+double D435DepthModel::DepthSigma(double z) const {
+  return z * z * config_.subpixel_sigma_px / (config_.stereo_focal_px * config_.baseline_m);
 }
 
 cv::Mat D435DepthModel::NoiseField(cv::Size size, RandomStream& stream, cv::Mat& white,
@@ -176,7 +176,8 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
 
   // Configuration in locals: the compiler cannot keep members in registers across the byte
   // stores below.
-  const double fb = k.fx * config_.baseline_m;
+  const double fb = config_.stereo_focal_px * config_.baseline_m;
+  const double band_fb = k.fx * config_.baseline_m;  // the band in the image's own pixels
   const double step = config_.disparity_step_px;
   const Measurement measure{fb,   config_.subpixel_sigma_px, step, step > 0.0 ? 1.0 / step : 0.0,
                             config_.depth_unit_m, 1.0 / config_.depth_unit_m};
@@ -247,7 +248,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
       const double z_measured =
           outcome == DepthPixelFate::kFlyingPixel ? measure(z, n_row[c]) : measured_row[c];
       // 4. Validity.
-      if (left_band && (c + 0.5) * z_true < fb) {  // c < fb / z - 1/2
+      if (left_band && (c + 0.5) * z_true < band_fb) {  // c < fx B / z - 1/2
         outcome = DepthPixelFate::kLeftBand;
       } else if (outcome == DepthPixelFate::kValid || outcome == DepthPixelFate::kFlyingPixel) {
         if (!(z_measured >= min_range && z_measured <= max_range)) {

@@ -27,10 +27,12 @@ enum class DepthPixelFate : unsigned char {
 ///   2. grazing angles: where the angle between the pixel's ray and the surface normal (from
 ///      the depth image's neighbours) exceeds grazing_hole_start_deg, a hole with probability
 ///      1 - cos(angle) / cos(start): 0 at the start angle, 1 at 90 deg;
-///   3. disparity noise: d = fx B / z + subpixel_sigma_px * n, n a unit-variance Gaussian field
-///      smoothed with correlation_length_px, d quantised to disparity_step_px, z = fx B / d;
+///   3. disparity noise: d = f B / z + subpixel_sigma_px * n (f = stereo_focal_px), n a
+///      unit-variance Gaussian field smoothed with correlation_length_px, d quantised to
+///      disparity_step_px, z = f B / d;
 ///   4. invalid (0) when the measured z is outside [min_range_m, max_range_m], or in the left
-///      band u < fx B / z - 1/2 (the right imager, B to the right, sees u - fx B / z);
+///      band u < fx B / z - 1/2 of the image (the right imager, B to the right, sees the
+///      point fx B / z pixels further left, outside the image);
 ///   5. z rounded to depth_unit_m.
 /// Random numbers are drawn in a fixed order: the noise field row by row, then one uniform per
 /// discontinuity or grazing pixel in raster order.
@@ -40,7 +42,7 @@ class D435DepthModel {
   explicit D435DepthModel(const DepthNoiseConfig& config);
 
   /// `true_depth`: CV_32FC1 planar depth along the optical axis [m], 0 where nothing was hit;
-  /// `intrinsics`: of that image (fx sets the disparity). Returns CV_32FC1 depth [m], 0 for
+  /// `intrinsics`: of that image (for the left band and the surface normals). Returns CV_32FC1 depth [m], 0 for
   /// invalid. `fate`, when given, receives a CV_8UC1 image of DepthPixelFate values.
   cv::Mat Apply(const cv::Mat& true_depth, const CameraIntrinsics& intrinsics,
                 RandomStream& stream, cv::Mat* fate = nullptr) const;
@@ -49,8 +51,8 @@ class D435DepthModel {
   void Apply(const cv::Mat& true_depth, const CameraIntrinsics& intrinsics, RandomStream& stream,
              cv::Mat& depth, cv::Mat* fate) const;
 
-  /// First-order depth noise sigma_z = z^2 sigma_d / (fx B) [m] at depth z [m].
-  double DepthSigma(double z, double fx) const;
+  /// First-order depth noise sigma_z = z^2 sigma_d / (f B) [m] at depth z [m].
+  double DepthSigma(double z) const;
 
   const DepthNoiseConfig& config() const { return config_; }
 

@@ -17,7 +17,12 @@ enum ExitCode : int {
 std::string VersionText();
 
 void AddValidateCommand(CLI::App& app, int& exit_code);
+/// `dve bench sensors`, `dve calibrate dark-noise` and `dve sensors`.
 void AddBenchSensorsCommand(CLI::App& app, int& exit_code);
+void AddCalibrateCommand(CLI::App& app, int& exit_code);
+void AddSensorsCommand(CLI::App& app, int& exit_code);
+/// `dve render` and `dve bench render`.
+void AddRenderCommand(CLI::App& app, int& exit_code);
 
 /// The `dve bench` group, created on first use: each benchmark registers itself as
 /// `dve bench <what>` under it, so the group exists only once a benchmark does.

@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   int exit_code = kExitSuccess;
   AddValidateCommand(app, exit_code);
   AddBenchSensorsCommand(app, exit_code);
+  AddCalibrateCommand(app, exit_code);
+  AddSensorsCommand(app, exit_code);
+  AddRenderCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -70,6 +70,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         ValidationCase{"sensors:\n  depth:\n    baseline_m: 0\n",
                        "bad.yaml:3: sensors.depth.baseline_m: must be in [0.001, 10], got 0"},
+        ValidationCase{"sensors:\n  depth:\n    stereo_focal_px: 0\n",
+                       "bad.yaml:3: sensors.depth.stereo_focal_px: must be in [1, 100000], got 0"},
         ValidationCase{"sensors:\n  depth:\n    subpixel_sigma_px: -0.08\n",
                        "bad.yaml:3: sensors.depth.subpixel_sigma_px: must be in [0, 10], got -0.08"},
         ValidationCase{"sensors:\n  depth:\n    disparity_step_px: 2\n",

@@ -33,7 +33,7 @@ TEST(D435DepthTest, StandardDeviationOnAPlaneMatchesSigmaZ) {
     const cv::Mat depth = model.Apply(Plane(z), k, stream);
     cv::Scalar mean, stddev;
     cv::meanStdDev(depth, mean, stddev, depth > 0);
-    const double sigma_z = model.DepthSigma(z, k.fx);
+    const double sigma_z = model.DepthSigma(z);
     // About 300000 valid pixels, correlated over a Gaussian of 1.5 px (an effective area of
     // 4 pi 1.5^2 = 28 px per independent value), so about 10000 independent values: the sample
     // std scatters by 1/sqrt(2 * 10000) = 0.7 %. The quantisation (1/32 px in disparity, 1 mm in
@@ -43,7 +43,7 @@ TEST(D435DepthTest, StandardDeviationOnAPlaneMatchesSigmaZ) {
     // The mean sits above the plane by the second-order bias of z = fx B / d,
     // z (sigma_d / d)^2 (1.1 mm at 4 m); around that it scatters by sigma_z / sqrt(10000)
     // (0.7 mm at 4 m), and 4 of those bound it.
-    const double d = k.fx * DepthNoiseConfig{}.baseline_m / z;
+    const double d = DepthNoiseConfig{}.stereo_focal_px * DepthNoiseConfig{}.baseline_m / z;
     const double bias = z * std::pow(DepthNoiseConfig{}.subpixel_sigma_px / d, 2);
     EXPECT_NEAR(mean[0] - z, bias, 4.0 * sigma_z / std::sqrt(10000.0)) << "z = " << z;
   }
