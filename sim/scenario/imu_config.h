@@ -1,7 +1,5 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include "estimator/core/config.h"
 
 namespace dve {
@@ -10,17 +8,13 @@ namespace dve {
 /// Defaults: VectorNav VN-100 figures as quoted in public configurations (datasheet:
 /// 0.0035 deg/s/sqrt(Hz) and 0.14 mg/sqrt(Hz)); the gyro bias random walk is an assumption
 /// chosen so the bias wanders by about the quoted 10 deg/h in-run stability over 100 s.
-/// The sample rate is rates.imu_hz (the paper's 200 Hz).
+/// The sample rate is rates.imu_hz (the paper's 200 Hz); the mounting (lever arm and
+/// orientation) is the vehicle model's "imu" site, not configured here.
 struct ImuConfig {
   double gyro_noise_density = 6.11e-5;       ///< sigma_g [rad/s/sqrt(Hz)]
   double gyro_bias_random_walk = 4.0e-6;     ///< sigma_bg [rad/s^2/sqrt(Hz)]
   double accel_noise_density = 1.37e-3;      ///< sigma_a [m/s^2/sqrt(Hz)]
   double accel_bias_random_walk = 5.0e-5;    ///< sigma_ba [m/s^3/sqrt(Hz)]
-
-  /// Mounting: position of the IMU site in the body frame [m] (the lever arm) and orientation
-  /// of I relative to B as roll, pitch, yaw [deg] (R_BI = Rz(yaw) Ry(pitch) Rx(roll)).
-  Eigen::Vector3d p_BI = Eigen::Vector3d::Zero();
-  Eigen::Vector3d rpy_BI_deg = Eigen::Vector3d::Zero();
 
   /// Turn-on errors, drawn once per run from zero-mean normals with these standard deviations
   /// (0 turns an error off; all are off by default).
@@ -37,8 +31,6 @@ struct ImuConfig {
     a.Field("gyro_bias_random_walk", gyro_bias_random_walk);
     a.Field("accel_noise_density", accel_noise_density);
     a.Field("accel_bias_random_walk", accel_bias_random_walk);
-    a.Field("p_BI", p_BI);
-    a.Field("rpy_BI_deg", rpy_BI_deg);
     a.Field("gyro_turn_on_bias_sigma", gyro_turn_on_bias_sigma);
     a.Field("accel_turn_on_bias_sigma", accel_turn_on_bias_sigma);
     a.Field("gyro_scale_factor_sigma", gyro_scale_factor_sigma);

@@ -22,10 +22,6 @@ void ImuConfig::Validate() const {
   RequireAtLeast("gyro_bias_random_walk", gyro_bias_random_walk, 0.0);
   RequireAtLeast("accel_noise_density", accel_noise_density, 0.0);
   RequireAtLeast("accel_bias_random_walk", accel_bias_random_walk, 0.0);
-  for (int i = 0; i < 3; ++i) {
-    RequireInRange("p_BI", p_BI[i], -10.0, 10.0);
-    RequireInRange("rpy_BI_deg", rpy_BI_deg[i], -360.0, 360.0);
-  }
   RequireAtLeast("gyro_turn_on_bias_sigma", gyro_turn_on_bias_sigma, 0.0);
   RequireAtLeast("accel_turn_on_bias_sigma", accel_turn_on_bias_sigma, 0.0);
   RequireInRange("gyro_scale_factor_sigma", gyro_scale_factor_sigma, 0.0, 0.1);

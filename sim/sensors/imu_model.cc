@@ -5,8 +5,6 @@
 namespace dve {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
 /// I + diag(scale) + off-diagonal coupling, each entry drawn with its sigma.
 Eigen::Matrix3d DrawErrorMatrix(double scale_sigma, double misalignment_sigma,
                                 RandomStream& stream) {
@@ -21,13 +19,6 @@ Eigen::Matrix3d DrawErrorMatrix(double scale_sigma, double misalignment_sigma,
 }
 
 }  // namespace
-
-Eigen::Quaterniond ImuMountRotation(const Eigen::Vector3d& rpy_BI_deg) {
-  const Eigen::Vector3d rpy = rpy_BI_deg * kDegToRad;
-  return Eigen::Quaterniond(Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()));
-}
 
 ImuSiteTruth ImuSiteFromBody(const BodyTruth& body, const Eigen::Vector3d& p_BI,
                              const Eigen::Quaterniond& q_BI) {
@@ -47,7 +38,6 @@ ImuModel::ImuModel(const ImuConfig& config, double rate_hz, RandomStream stream)
   config_.Validate();
   RequirePositive("rate_hz", rate_hz);
   dt_s_ = 1.0 / rate_hz;
-  q_BI_ = ImuMountRotation(config_.rpy_BI_deg);
   gyro_bias_ = config_.gyro_turn_on_bias_sigma * NormalVector();
   accel_bias_ = config_.accel_turn_on_bias_sigma * NormalVector();
   gyro_matrix_ = DrawErrorMatrix(config_.gyro_scale_factor_sigma,
@@ -84,10 +74,6 @@ ImuReading ImuModel::Sample(const ImuSiteTruth& truth) {
   reading.gyro_bias_I = gyro_bias_;
   reading.accel_bias_I = accel_bias_;
   return reading;
-}
-
-ImuReading ImuModel::SampleBody(const BodyTruth& body) {
-  return Sample(ImuSiteFromBody(body, config_.p_BI, q_BI_));
 }
 
 }  // namespace dve

@@ -37,10 +37,8 @@ struct ImuSiteTruth {
   Eigen::Vector3d SpecificForce_I() const { return q_WI.conjugate() * (a_WI_W - g_W); }
 };
 
-/// Orientation of I in B from roll, pitch, yaw [deg] (R_BI = Rz(yaw) Ry(pitch) Rx(roll)).
-Eigen::Quaterniond ImuMountRotation(const Eigen::Vector3d& rpy_BI_deg);
-
-/// Carries body truth to an IMU at p_BI [m, in B] with orientation q_BI:
+/// Carries body truth to an IMU at p_BI [m, in B] with orientation q_BI (the plant does the
+/// same for the vehicle model's "imu" site; this is for truth from elsewhere):
 /// a_WI_W = a_WB_W + R_WB (dw x p_BI + w x (w x p_BI)), w_WI_I = R_BI^T w_WB_B.
 ImuSiteTruth ImuSiteFromBody(const BodyTruth& body, const Eigen::Vector3d& p_BI,
                              const Eigen::Quaterniond& q_BI);
@@ -67,13 +65,8 @@ class ImuModel {
   /// The sample for the truth at the IMU site; call once per IMU tick, in time order.
   ImuReading Sample(const ImuSiteTruth& truth);
 
-  /// Convenience: ImuSiteFromBody with the configured mounting, then Sample.
-  ImuReading SampleBody(const BodyTruth& body);
-
   const Eigen::Matrix3d& gyro_error_matrix() const { return gyro_matrix_; }
   const Eigen::Matrix3d& accel_error_matrix() const { return accel_matrix_; }
-  const Eigen::Vector3d& p_BI() const { return config_.p_BI; }
-  const Eigen::Quaterniond& q_BI() const { return q_BI_; }
 
  private:
   Eigen::Vector3d NormalVector();
@@ -81,7 +74,6 @@ class ImuModel {
   ImuConfig config_;
   double dt_s_;
   RandomStream stream_;
-  Eigen::Quaterniond q_BI_;
   Eigen::Matrix3d gyro_matrix_;
   Eigen::Matrix3d accel_matrix_;
   Eigen::Vector3d gyro_bias_;

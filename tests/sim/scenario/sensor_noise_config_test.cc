@@ -102,10 +102,6 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     Imu, SensorNoiseValidationTest,
     ::testing::Values(
-        ValidationCase{"sensors:\n  imu:\n    p_BI: [0, 20, 0]\n",
-                       "bad.yaml:3: sensors.imu.p_BI: must be in [-10, 10], got 20"},
-        ValidationCase{"sensors:\n  imu:\n    rpy_BI_deg: [0, 0, 400]\n",
-                       "bad.yaml:3: sensors.imu.rpy_BI_deg: must be in [-360, 360], got 400"},
         ValidationCase{"sensors:\n  imu:\n    gyro_turn_on_bias_sigma: -1\n",
                        "bad.yaml:3: sensors.imu.gyro_turn_on_bias_sigma: must be >= 0, got -1"},
         ValidationCase{"sensors:\n  imu:\n    accel_turn_on_bias_sigma: -1\n",

@@ -21,10 +21,15 @@ ImuConfig Noiseless() {
   return c;
 }
 
-BodyTruth AtRest(long k) {
-  BodyTruth body;
-  body.t = k * PeriodNs(kRateHz);
-  return body;
+ImuSiteTruth AtRest(long k) {
+  ImuSiteTruth site;
+  site.t = k * PeriodNs(kRateHz);
+  return site;
+}
+
+// An IMU mounted at the body origin, aligned with B.
+ImuSiteTruth AtOrigin(const BodyTruth& body) {
+  return ImuSiteFromBody(body, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
 }
 
 TEST(ImuModelTest, AtRestAndLevelReadsPlusG) {
@@ -33,7 +38,7 @@ TEST(ImuModelTest, AtRestAndLevelReadsPlusG) {
   constexpr int kSamples = 2000;  // 10 s
   Eigen::Vector3d sum_f = Eigen::Vector3d::Zero(), sum_w = Eigen::Vector3d::Zero();
   for (int k = 0; k < kSamples; ++k) {
-    const ImuReading r = imu.SampleBody(AtRest(k));
+    const ImuReading r = imu.Sample(AtRest(k));
     sum_f += r.sample.f_I;
     sum_w += r.sample.w_WI_I;
   }
@@ -54,7 +59,7 @@ TEST(ImuModelTest, AllanDeviationOfATwoHourStaticLogRecoversTheDensities) {
   std::vector<std::vector<double>> axes(6, std::vector<double>(kSamples));
   const Eigen::Vector3d g_I(0.0, 0.0, 9.81);
   for (long k = 0; k < kSamples; ++k) {
-    const ImuReading r = imu.SampleBody(AtRest(k));
+    const ImuReading r = imu.Sample(AtRest(k));
     for (int i = 0; i < 3; ++i) {
       axes[i][k] = r.sample.w_WI_I[i];
       axes[3 + i][k] = r.sample.f_I[i] - g_I[i];
@@ -91,10 +96,9 @@ TEST(ImuModelTest, AllanDeviationOfATwoHourStaticLogRecoversTheDensities) {
 }
 
 TEST(ImuModelTest, RotatingOffCentreReadsTheCentripetalAcceleration) {
-  ImuConfig config = Noiseless();
   const double r = 0.3;
-  config.p_BI = Eigen::Vector3d(r, 0.0, 0.0);
-  ImuModel imu(config, kRateHz, RandomStream(33, "imu"));
+  const Eigen::Vector3d p_BI(r, 0.0, 0.0);
+  ImuModel imu(Noiseless(), kRateHz, RandomStream(33, "imu"));
   const double omega = 2.0;  // rad/s about the world (and body) z axis
   for (long k = 0; k < 400; ++k) {
     BodyTruth body;
@@ -102,7 +106,8 @@ TEST(ImuModelTest, RotatingOffCentreReadsTheCentripetalAcceleration) {
     const double angle = omega * ToSeconds(body.t);
     body.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
     body.w_WB_B = Eigen::Vector3d(0.0, 0.0, omega);
-    const ImuReading reading = imu.SampleBody(body);
+    const ImuReading reading =
+        imu.Sample(ImuSiteFromBody(body, p_BI, Eigen::Quaterniond::Identity()));
     // The site moves on a circle of radius r: it accelerates towards the axis by omega^2 r,
     // i.e. along -x of I; plus the +g of standing level. Noise is off, so only rounding is
     // left (1e-12).
@@ -123,12 +128,13 @@ TEST(ImuModelTest, AngularAccelerationAddsTheTangentialTerm) {
 }
 
 TEST(ImuModelTest, MountRotationExpressesTheReadingInI) {
-  ImuConfig config = Noiseless();
-  config.rpy_BI_deg = Eigen::Vector3d(0.0, 0.0, 90.0);  // I's x axis along B's y axis
-  ImuModel imu(config, kRateHz, RandomStream(34, "imu"));
+  ImuModel imu(Noiseless(), kRateHz, RandomStream(34, "imu"));
   BodyTruth body;
   body.w_WB_B = Eigen::Vector3d(0.0, 0.2, 0.0);
-  const ImuReading reading = imu.SampleBody(body);
+  // I yawed by 90 deg in B: I's x axis along B's y axis.
+  const Eigen::Quaterniond q_BI(Eigen::AngleAxisd(3.14159265358979323846 / 2.0,
+                                                  Eigen::Vector3d::UnitZ()));
+  const ImuReading reading = imu.Sample(ImuSiteFromBody(body, Eigen::Vector3d::Zero(), q_BI));
   EXPECT_NEAR((reading.sample.w_WI_I - Eigen::Vector3d(0.2, 0.0, 0.0)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((reading.sample.f_I - Eigen::Vector3d(0.0, 0.0, 9.81)).norm(), 0.0, 1e-14);
 }
@@ -142,7 +148,7 @@ TEST(ImuModelTest, TurnOnErrorsAreAppliedAndRecorded) {
   ImuModel imu(config, kRateHz, RandomStream(35, "imu"));
   BodyTruth body;
   body.w_WB_B = Eigen::Vector3d(0.3, -0.2, 0.1);
-  const ImuReading reading = imu.SampleBody(body);
+  const ImuReading reading = imu.Sample(AtOrigin(body));
   EXPECT_GT(reading.gyro_bias_I.norm(), 0.0);
   EXPECT_GT(reading.accel_bias_I.norm(), 0.0);
   EXPECT_NE(imu.gyro_error_matrix().diagonal(), Eigen::Vector3d::Ones());
@@ -154,7 +160,7 @@ TEST(ImuModelTest, TurnOnErrorsAreAppliedAndRecorded) {
   EXPECT_NEAR((reading.sample.w_WI_I - expected_w).norm(), 0.0, 1e-15);
   EXPECT_NEAR((reading.sample.f_I - expected_f).norm(), 0.0, 1e-14);
   // With no random walk the bias stays at its turn-on value.
-  const ImuReading later = imu.SampleBody(body);
+  const ImuReading later = imu.Sample(AtOrigin(body));
   EXPECT_EQ(later.gyro_bias_I, reading.gyro_bias_I);
 }
 
@@ -165,7 +171,7 @@ TEST(ImuModelTest, RecordedBiasIsTheOneInTheSample) {
   config.gyro_bias_random_walk = 1e-3;
   ImuModel imu(config, kRateHz, RandomStream(36, "imu"));
   for (long k = 0; k < 100; ++k) {
-    const ImuReading r = imu.SampleBody(AtRest(k));
+    const ImuReading r = imu.Sample(AtRest(k));
     EXPECT_EQ(r.sample.w_WI_I, r.gyro_bias_I);
   }
 }
@@ -176,8 +182,8 @@ TEST(ImuModelTest, SameSeedIsByteIdenticalAndAnotherStreamDiffers) {
       c(config, kRateHz, RandomStream(5, "imu_2"));
   bool any_difference = false;
   for (long k = 0; k < 100; ++k) {
-    const ImuReading ra = a.SampleBody(AtRest(k)), rb = b.SampleBody(AtRest(k)),
-                     rc = c.SampleBody(AtRest(k));
+    const ImuReading ra = a.Sample(AtRest(k)), rb = b.Sample(AtRest(k)),
+                     rc = c.Sample(AtRest(k));
     EXPECT_EQ(std::memcmp(ra.sample.f_I.data(), rb.sample.f_I.data(), sizeof(double) * 3), 0);
     EXPECT_EQ(std::memcmp(ra.sample.w_WI_I.data(), rb.sample.w_WI_I.data(), sizeof(double) * 3), 0);
     any_difference |= ra.sample.f_I != rc.sample.f_I;
