@@ -59,7 +59,7 @@ const Ziggurat& Table() {
 
 // One attempt from the 64 random bits `bits`: the low 8 bits pick the layer, bit 8 the sign,
 // the top 53 bits the position in the layer. Returns true with `x` set when it is accepted
-// without further draws (98.8 % of attempts).
+// without further draws (98.5 % of attempts).
 inline bool FastAttempt(const Ziggurat& z, std::uint64_t bits, double& x) {
   const int layer = static_cast<int>(bits & 0xFF);
   // Through int64: the top 53 bits convert exactly, and a signed conversion is one instruction.

@@ -8,8 +8,9 @@ namespace dve {
 
 /// A standard normal drawn from `stream` with Marsaglia and Tsang's ziggurat (256 layers).
 ///
-/// Exact like RandomStream::Normal (Box-Muller) but about five times cheaper, for the models
-/// that need one normal per pixel. Uses one 64-bit output per draw in 98.8 % of cases: the low
+/// Exact like RandomStream::Normal (Box-Muller) but about four times cheaper (4 ns against
+/// 17 ns a draw, measured on the project machine), for the models
+/// that need one normal per pixel. Uses one 64-bit output per draw in 98.5 % of cases: the low
 /// 8 bits pick the layer, bit 8 the sign and the top 53 bits the position in the layer.
 double ZigguratNormal(RandomStream& stream);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <opencv2/core.hpp>
@@ -39,6 +40,8 @@ TEST(D435DepthTest, StandardDeviationOnAPlaneMatchesSigmaZ) {
     // std scatters by 1/sqrt(2 * 10000) = 0.7 %. The quantisation (1/32 px in disparity, 1 mm in
     // depth) adds at most 1.3 % of variance and second-order terms of fx B / d below 0.1 %, so
     // the 10 % is a loose bound.
+    std::printf("plane at %g m: std %.3f mm (sigma_z %.3f mm), mean %+.3f mm from the plane\n", z,
+                1e3 * stddev[0], 1e3 * sigma_z, 1e3 * (mean[0] - z));
     EXPECT_NEAR(stddev[0], sigma_z, 0.10 * sigma_z) << "z = " << z;
     // The mean sits above the plane by the second-order bias of z = fx B / d,
     // z (sigma_d / d)^2 (1.1 mm at 4 m); around that it scatters by sigma_z / sqrt(10000)
@@ -87,6 +90,7 @@ TEST(D435DepthTest, LeftBandWidthIsFocalTimesBaselineOverDepth) {
       // The band ends at the first whole pixel the right imager sees: width = ceil(fB/z - 1/2),
       // within 1 px of f B / z as the datasheet's rule says.
       EXPECT_NEAR(width, expected, 1.0) << "z = " << z << ", row " << row;
+      if (row == 0) std::printf("plane at %g m: left band %d px (f B / z = %.2f px)\n", z, width, expected);
     }
     EXPECT_EQ(CountFate(fate, DepthPixelFate::kLeftBand),
               fate.rows * static_cast<int>(std::ceil(expected - 0.5)));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -48,6 +49,8 @@ TEST(LowLightCameraTest, DarkFrameMeanAndVarianceMatchEmva) {
     // sqrt(2/921600) = 0.15 %. The 5 % of the issue covers what EMVA's linear model leaves
     // out: quantisation adds 1/12 DN^2 only approximately (Sheppard; sigma_y >= 1.2 DN here)
     // and the ADC clips at 0 (3.5 sigma below the mean at the preset).
+    std::printf("dark frame, exposure %g s: mean %.4f DN (EMVA %.4f), variance %.4f DN^2 (EMVA %.4f)\n",
+                config.exposure_s, m.mean, p.mean_dn, m.variance, p.variance_dn2);
     EXPECT_NEAR(m.mean, p.mean_dn, 0.05 * p.mean_dn) << "exposure " << config.exposure_s;
     EXPECT_NEAR(m.variance, p.variance_dn2, 0.05 * p.variance_dn2)
         << "exposure " << config.exposure_s;
@@ -66,6 +69,8 @@ TEST(LowLightCameraTest, SnrAgainstSignalFollowsTheModel) {
     const Moments m = RawMoments(camera.Apply(Uniform(code, 200, 200), stream).raw_dn);
     const double measured_snr = (m.mean - dark_mean) / std::sqrt(m.variance);
     const double predicted_snr = PredictEmva(config, photons).snr;
+    std::printf("code %3d, %7.2f photons: SNR %.3f (EMVA %.3f)\n", code, photons, measured_snr,
+                predicted_snr);
     // 120000 values per code: the SNR estimate scatters by about 0.3 %; 5 % leaves room for
     // the approximate 1/12 DN^2 of quantisation.
     EXPECT_NEAR(measured_snr, predicted_snr, 0.05 * predicted_snr)
@@ -145,8 +150,10 @@ TEST(LowLightCameraTest, DarkerScaleGivesLowerMean) {
     raw_above_dark.push_back(RawMoments(image.raw_dn).mean - PredictEmva(config, 0.0).mean_dn);
   }
   // Below saturation the raw signal above the dark level is linear in the light: each tenfold
-  // darker scale divides it by 10 (the mean of 184320 values carries about 0.1 % noise at
-  // scale 0.01, where the signal is 2.2 DN; 3 % bounds it).
+  // darker scale divides it by 10. At scale 0.01 the signal is 0.44 DN and the mean of 184320
+  // values of sd 1.2 DN carries 0.003 DN (0.7 %) of noise, so 3 % is over 4 sd.
+  std::printf("raw signal above dark at scale 1, 0.1, 0.01: %.3f, %.4f, %.5f DN\n",
+              raw_above_dark[0], raw_above_dark[1], raw_above_dark[2]);
   EXPECT_NEAR(raw_above_dark[0] / raw_above_dark[1], 10.0, 0.3);
   EXPECT_NEAR(raw_above_dark[1] / raw_above_dark[2], 10.0, 0.3);
 }
