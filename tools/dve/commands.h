@@ -23,6 +23,7 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code);
 void AddSensorsCommand(CLI::App& app, int& exit_code);
 /// `dve render` and `dve bench render`.
 void AddRenderCommand(CLI::App& app, int& exit_code);
+void AddScoreCommand(CLI::App& app, int& exit_code);
 
 /// The `dve bench` group, created on first use: each benchmark registers itself as
 /// `dve bench <what>` under it, so the group exists only once a benchmark does.
