@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <vector>
@@ -11,33 +10,12 @@
 
 #include "sim/sensors/d435_depth.h"
 #include "sim/sensors/low_light_camera.h"
+#include "sim/scenario/scenario_config.h"
 #include "tools/dve/commands.h"
+#include "tools/dve/sensor_scene.h"
 
 namespace dve::cli {
 namespace {
-
-/// A room seen level from 1.2 m above the floor: floor, left wall, back wall at 4 m and a box
-/// at 2 m, so that the depth model meets grazing angles and discontinuities as it would in a
-/// render. Colour: a checker texture per surface.
-void SyntheticRoom(const CameraIntrinsics& k, cv::Mat& bgr, cv::Mat& depth) {
-  bgr.create(k.height_px, k.width_px, CV_8UC3);
-  depth.create(k.height_px, k.width_px, CV_32FC1);
-  for (int r = 0; r < k.height_px; ++r) {
-    for (int c = 0; c < k.width_px; ++c) {
-      const double x = (c - k.cx) / k.fx, y = (r - k.cy) / k.fy;
-      double z = 4.0;
-      int surface = 0;
-      if (y > 0.0 && 1.2 / y < z) z = 1.2 / y, surface = 1;
-      if (x < 0.0 && -1.5 / x < z) z = -1.5 / x, surface = 2;
-      if (std::fabs(x * 2.0) < 0.4 && y * 2.0 > -0.3 && y * 2.0 < 0.5) z = 2.0, surface = 3;
-      const double u = x * z, v = y * z;
-      const bool checker = (int(std::floor(u * 4.0)) + int(std::floor(v * 4.0)) + int(z * 4.0)) % 2;
-      const int shade = 60 + 40 * surface + (checker ? 50 : 0);
-      bgr.at<cv::Vec3b>(r, c) = cv::Vec3b(shade, shade * 9 / 10, shade * 8 / 10);
-      depth.at<float>(r, c) = static_cast<float>(z);
-    }
-  }
-}
 
 /// CPU time of this thread [ms]: on a shared machine it leaves out the time the thread waits
 /// for a core, which wall time does not.
@@ -56,7 +34,7 @@ double MedianMs(std::vector<double> ms) {
 
 void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = BenchGroup(app).add_subcommand(
-      "sensors", "Low-light camera plus D435 depth model on one 640x480 frame, on one core");
+      "sensors", "Low-light camera plus D435 depth model on one 640x480 dark-room frame, one core");
   auto frames = std::make_shared<int>(50);
   auto target_ms = std::make_shared<double>(5.0);
   command->add_option("--frames", *frames, "Frames to time (the median is reported)")
@@ -65,10 +43,16 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
                       "Exit 1 when the median camera + depth time exceeds this [ms]");
   command->callback([frames, target_ms, &exit_code] {
     cv::setNumThreads(1);
-    CameraIntrinsics k;
-    k.fx = k.fy = 384.21;  // D435 depth at 640x480
-    cv::Mat render, truth;
-    SyntheticRoom(k, render, truth);
+    // The input: one render of the default scenario (the dark room from the start pose).
+    Scenario scenario;
+    scenario.Validate();
+    const RgbdFrame frame = [&scenario] {
+      SensorScene scene = MakeSensorScene(scenario, scenario.world.lighting);
+      return scene.renderer->Render();
+    }();
+    const cv::Mat& render = frame.color;
+    const cv::Mat& truth = frame.depth;
+    const CameraIntrinsics& k = frame.intrinsics;
     const LowLightCamera camera(CameraNoiseConfig{});
     const D435DepthModel depth(DepthNoiseConfig{});
     RandomStream camera_stream(1, "camera"), depth_stream(1, "depth"), baseline_stream(1, "base");
@@ -96,7 +80,8 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
       total_ms.push_back(t2 - t0);
     }
     const double total = MedianMs(total_ms), baseline = MedianMs(baseline_ms);
-    std::printf("sensors: %d frames of 640x480, one thread (median CPU time)\n", *frames);
+    std::printf("sensors: %d frames of %dx%d (a render of the dark room), one thread, median CPU time\n",
+                *frames, render.cols, render.rows);
     std::printf("  camera model   %7.3f ms\n", MedianMs(camera_ms));
     std::printf("  depth model    %7.3f ms\n", MedianMs(depth_ms));
     std::printf("  camera + depth %7.3f ms  (target <= %.3g ms: %s)\n", total, *target_ms,
