@@ -20,10 +20,14 @@ add_executable(dve
   dve/bench_control_command.cc
   dve/bench_filter_command.cc
   dve/bench_features_command.cc
-  dve/eval_features_command.cc)
+  dve/eval_features_command.cc
+  dve/bench_sensors_command.cc
+  dve/calibrate_command.cc
+  dve/sensors_command.cc
+  dve/sensor_scene.cc)
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dve PRIVATE dve_scenario dve_render dve_eval dve_loop dve_estimator dve_random
-                      dve_features dve_feature_eval
+                      dve_features dve_feature_eval dve_sensors
                       CLI11::CLI11 mujoco::mujoco opencv_core opencv_imgcodecs opencv_imgproc
                       nlohmann_json::nlohmann_json)
 # Tests call the binary by its path; keep it at a predictable place in the build tree.

@@ -20,6 +20,10 @@ void AddValidateCommand(CLI::App& app, int& exit_code);
 void AddRunCommand(CLI::App& app, int& exit_code);
 void AddBenchMpcCommand(CLI::App& app, int& exit_code);
 void AddBenchFlightCommand(CLI::App& app, int& exit_code);
+/// `dve bench sensors`, `dve calibrate dark-noise` and `dve sensors`.
+void AddBenchSensorsCommand(CLI::App& app, int& exit_code);
+void AddCalibrateCommand(CLI::App& app, int& exit_code);
+void AddSensorsCommand(CLI::App& app, int& exit_code);
 /// `dve render` and `dve bench render`.
 void AddRenderCommand(CLI::App& app, int& exit_code);
 void AddScoreCommand(CLI::App& app, int& exit_code);

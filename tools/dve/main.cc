@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   AddRunCommand(app, exit_code);
   AddBenchMpcCommand(app, exit_code);
   AddBenchFlightCommand(app, exit_code);
+  AddBenchSensorsCommand(app, exit_code);
+  AddCalibrateCommand(app, exit_code);
+  AddSensorsCommand(app, exit_code);
   AddRenderCommand(app, exit_code);
   AddScoreCommand(app, exit_code);
   AddBenchFilterCommand(app, exit_code);

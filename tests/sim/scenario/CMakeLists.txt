@@ -2,4 +2,5 @@ dve_test(scenario_yaml_test scenario_yaml_test.cc LIBS dve_scenario yaml-cpp LAB
 dve_test(control_config_test control_config_test.cc LIBS dve_scenario LABELS unit)
 dve_test(reference_config_test reference_config_test.cc LIBS dve_scenario LABELS unit)
 dve_test(estimator_config_test estimator_config_test.cc LIBS dve_scenario LABELS unit)
+dve_test(sensor_noise_config_test sensor_noise_config_test.cc LIBS dve_scenario LABELS unit)
 dve_test(world_config_test world_config_test.cc LIBS dve_scenario LABELS unit)
