@@ -13,6 +13,7 @@ add_custom_target(dve_build_info
 add_executable(dve
   dve/main.cc
   dve/version.cc
+  dve/command_errors.cc
   dve/validate_command.cc
   dve/render_command.cc
   dve/score_command.cc

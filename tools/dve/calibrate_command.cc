@@ -118,18 +118,8 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
                       "Where to write I_DN (a scenario fragment setting "
                       "estimator.features.brand.dark_noise_intensity)");
   command->callback([=, &exit_code] {
-    try {
-      exit_code = RunDarkNoise(*scenario_path, *frames, *out_path);
-    } catch (const ScenarioError& e) {
-      std::cerr << e.what() << "\n";
-      exit_code = kExitBadInput;
-    } catch (const ConfigError& e) {
-      std::cerr << *scenario_path << ": " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "dve calibrate dark-noise: " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    }
+    exit_code = RunReportingErrors("dve calibrate dark-noise", *scenario_path,
+                                   [&] { return RunDarkNoise(*scenario_path, *frames, *out_path); });
   });
 }
 

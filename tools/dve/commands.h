@@ -1,6 +1,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
 
 /// Subcommands of `dve`. Each Add*Command registers one subcommand on `app`; when it runs, its
 /// callback stores the process exit code in `exit_code`.
@@ -12,6 +14,12 @@ enum ExitCode : int {
   kExitCriteriaFailed = 1,  ///< a run completed but failed its scenario's pass criteria
   kExitBadInput = 2,        ///< bad usage, bad configuration or unreadable input; nothing ran
 };
+
+/// Runs a subcommand's body and turns what it throws into kExitBadInput with one message on
+/// stderr: a scenario's own errors as they are (they name file and line), a configuration error
+/// found later prefixed with the scenario path, anything else with the command's name.
+int RunReportingErrors(const std::string& command_name, const std::string& scenario_path,
+                       const std::function<int()>& body);
 
 /// Project version, git commit, MuJoCo and OpenCV versions, one per line.
 std::string VersionText();

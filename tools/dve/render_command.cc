@@ -231,18 +231,8 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
   command->add_option("--frames", *frames, "Frames to render, at the camera rate")
       ->check(CLI::Range(1, 100000));
   command->callback([=, &exit_code] {
-    try {
-      exit_code = RunRender(*scenario_path, *out_dir, *frames);
-    } catch (const ScenarioError& e) {
-      std::cerr << e.what() << "\n";
-      exit_code = kExitBadInput;
-    } catch (const ConfigError& e) {
-      std::cerr << *scenario_path << ": " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "dve render: " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    }
+    exit_code = RunReportingErrors("dve render", *scenario_path,
+                                   [&] { return RunRender(*scenario_path, *out_dir, *frames); });
   });
 
   CLI::App* bench = BenchGroup(app).add_subcommand(

@@ -125,18 +125,8 @@ void AddSensorsCommand(CLI::App& app, int& exit_code) {
                       "Camera illuminance scales to write (overrides sensors.camera)")
       ->delimiter(',');
   command->callback([=, &exit_code] {
-    try {
-      exit_code = RunSensors(*scenario_path, *out_dir, *scales);
-    } catch (const ScenarioError& e) {
-      std::cerr << e.what() << "\n";
-      exit_code = kExitBadInput;
-    } catch (const ConfigError& e) {
-      std::cerr << *scenario_path << ": " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "dve sensors: " << e.what() << "\n";
-      exit_code = kExitBadInput;
-    }
+    exit_code = RunReportingErrors("dve sensors", *scenario_path,
+                                   [&] { return RunSensors(*scenario_path, *out_dir, *scales); });
   });
 }
 

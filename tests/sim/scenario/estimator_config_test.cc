@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sim/scenario/scenario_yaml.h"
+#include "tests/test_utilities/scenario_errors.h"
 
 // The `estimator` section of a scenario: one case per validation message of EstimatorConfig
 // (estimator/estimator_config.h, estimator/features/features_config.h), each naming file, line,
@@ -13,14 +14,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string LoadError(const std::string& text) {
-  try {
-    LoadScenarioYaml(text, "bad.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::ScenarioLoadError;
 
 TEST(EstimatorConfigTest, DefaultsAreValid) {
   EXPECT_NO_THROW(LoadScenarioYaml("estimator:\n  features:\n    selection:\n      gamma: 0.5\n",
@@ -43,7 +37,7 @@ struct ValidationCase {
 class EstimatorValidationTest : public ::testing::TestWithParam<ValidationCase> {};
 
 TEST_P(EstimatorValidationTest, MessageNamesLineKeyAndValue) {
-  EXPECT_THAT(LoadError(GetParam().yaml), HasSubstr(GetParam().expected));
+  EXPECT_THAT(ScenarioLoadError(GetParam().yaml), HasSubstr(GetParam().expected));
 }
 
 INSTANTIATE_TEST_SUITE_P(

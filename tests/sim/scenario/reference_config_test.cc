@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/scenario/scenario_yaml.h"
+#include "tests/test_utilities/scenario_errors.h"
 
 namespace dve {
 namespace {
@@ -13,12 +14,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string LoadError(const std::string& text) {
-  try {
-    LoadScenarioYaml(text, "reference.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::ScenarioLoadError(text, "reference.yaml");
 }
 
 struct BadValue {

@@ -1,4 +1,5 @@
 #include "sim/scenario/scenario_yaml.h"
+#include "tests/test_utilities/scenario_errors.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -73,52 +74,45 @@ TEST(ScenarioYamlTest, AbsentKeysKeepTheirDefaults) {
   EXPECT_DOUBLE_EQ(s.rates.imu_hz, 200.0);
 }
 
-std::string LoadError(const std::string& text) {
-  try {
-    LoadScenarioYaml(text, "bad.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::ScenarioLoadError;
 
 TEST(ScenarioYamlTest, MisspeltKeyNamesFileLineAndPathWithASuggestion) {
   const std::string error =
-      LoadError("name: x\nsensors:\n  imu:\n    gyro_noise_denisty: 1e-4\n");
+      ScenarioLoadError("name: x\nsensors:\n  imu:\n    gyro_noise_denisty: 1e-4\n");
   EXPECT_THAT(error, HasSubstr("bad.yaml:4: sensors.imu.gyro_noise_denisty: unknown key "
                                "(did you mean 'gyro_noise_density'?)"));
 }
 
 TEST(ScenarioYamlTest, EveryParseProblemIsReportedInDocumentOrder) {
-  const std::string error = LoadError("zzz: 1\nname: x\nduration_s: ten\naaa: 2\n");
+  const std::string error = ScenarioLoadError("zzz: 1\nname: x\nduration_s: ten\naaa: 2\n");
   EXPECT_THAT(error, HasSubstr("bad.yaml:1: zzz: unknown key\nbad.yaml:3: duration_s: expected a "
                                "number, got 'ten'\nbad.yaml:4: aaa: unknown key"));
 }
 
 TEST(ScenarioYamlTest, WrongTypesNameTheExpectedType) {
-  EXPECT_THAT(LoadError("rates: 5\n"), HasSubstr("bad.yaml:1: rates: expected a mapping, got a scalar"));
-  EXPECT_THAT(LoadError("seed: -3\n"),
+  EXPECT_THAT(ScenarioLoadError("rates: 5\n"), HasSubstr("bad.yaml:1: rates: expected a mapping, got a scalar"));
+  EXPECT_THAT(ScenarioLoadError("seed: -3\n"),
               HasSubstr("bad.yaml:1: seed: expected a non-negative whole number (64-bit), got '-3'"));
-  EXPECT_THAT(LoadError("seed: 1.5\n"), HasSubstr("seed: expected a non-negative whole number"));
-  EXPECT_THAT(LoadError("seed: 99999999999999999999999\n"), HasSubstr("does not fit"));
-  EXPECT_THAT(LoadError("duration_s: \"10\"\n"),
+  EXPECT_THAT(ScenarioLoadError("seed: 1.5\n"), HasSubstr("seed: expected a non-negative whole number"));
+  EXPECT_THAT(ScenarioLoadError("seed: 99999999999999999999999\n"), HasSubstr("does not fit"));
+  EXPECT_THAT(ScenarioLoadError("duration_s: \"10\"\n"),
               HasSubstr("duration_s: expected a number, got a quoted string"));
-  EXPECT_THAT(LoadError("duration_s:\n"), HasSubstr("duration_s: expected a number, got nothing"));
-  EXPECT_THAT(LoadError("duration_s: [1, 2]\n"), HasSubstr("expected a number, got a list"));
-  EXPECT_THAT(LoadError("duration_s: nan\n"), HasSubstr("expected a number, got 'nan'"));
-  EXPECT_THAT(LoadError("name: [a]\n"), HasSubstr("name: expected a string, got a list"));
+  EXPECT_THAT(ScenarioLoadError("duration_s:\n"), HasSubstr("duration_s: expected a number, got nothing"));
+  EXPECT_THAT(ScenarioLoadError("duration_s: [1, 2]\n"), HasSubstr("expected a number, got a list"));
+  EXPECT_THAT(ScenarioLoadError("duration_s: nan\n"), HasSubstr("expected a number, got 'nan'"));
+  EXPECT_THAT(ScenarioLoadError("name: [a]\n"), HasSubstr("name: expected a string, got a list"));
 }
 
 TEST(ScenarioYamlTest, DuplicateKeysAreRejected) {
-  EXPECT_THAT(LoadError("name: a\nseed: 1\nname: b\n"),
+  EXPECT_THAT(ScenarioLoadError("name: a\nseed: 1\nname: b\n"),
               HasSubstr("bad.yaml:3: name: duplicate key (first given on line 1)"));
 }
 
 TEST(ScenarioYamlTest, MalformedYamlNamesTheLine) {
-  EXPECT_THAT(LoadError("name: x\nrates: {physics_hz: 1000\n"), HasSubstr("bad.yaml:"));
-  EXPECT_THAT(LoadError("name: x\nrates: {physics_hz: 1000\n"), HasSubstr("malformed YAML"));
-  EXPECT_THAT(LoadError("- 1\n- 2\n"), HasSubstr("bad.yaml:1: the scenario must be a YAML mapping"));
-  EXPECT_THAT(LoadError(""), HasSubstr("must be a YAML mapping of keys, got nothing"));
+  EXPECT_THAT(ScenarioLoadError("name: x\nrates: {physics_hz: 1000\n"), HasSubstr("bad.yaml:"));
+  EXPECT_THAT(ScenarioLoadError("name: x\nrates: {physics_hz: 1000\n"), HasSubstr("malformed YAML"));
+  EXPECT_THAT(ScenarioLoadError("- 1\n- 2\n"), HasSubstr("bad.yaml:1: the scenario must be a YAML mapping"));
+  EXPECT_THAT(ScenarioLoadError(""), HasSubstr("must be a YAML mapping of keys, got nothing"));
 }
 
 TEST(ScenarioYamlTest, MissingFileIsNamed) {
@@ -137,7 +131,7 @@ struct ValidationCase {
 class ScenarioValidationTest : public ::testing::TestWithParam<ValidationCase> {};
 
 TEST_P(ScenarioValidationTest, MessageNamesLineKeyAndValue) {
-  EXPECT_THAT(LoadError(GetParam().yaml), HasSubstr(GetParam().expected));
+  EXPECT_THAT(ScenarioLoadError(GetParam().yaml), HasSubstr(GetParam().expected));
 }
 
 INSTANTIATE_TEST_SUITE_P(

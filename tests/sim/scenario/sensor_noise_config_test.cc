@@ -7,20 +7,14 @@
 #include <string>
 
 #include "sim/scenario/scenario_yaml.h"
+#include "tests/test_utilities/scenario_errors.h"
 
 namespace dve {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string LoadError(const std::string& text) {
-  try {
-    LoadScenarioYaml(text, "bad.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::ScenarioLoadError;
 
 struct ValidationCase {
   const char* yaml;
@@ -30,7 +24,7 @@ struct ValidationCase {
 class SensorNoiseValidationTest : public ::testing::TestWithParam<ValidationCase> {};
 
 TEST_P(SensorNoiseValidationTest, MessageNamesLineKeyAndValue) {
-  EXPECT_THAT(LoadError(GetParam().yaml), HasSubstr(GetParam().expected));
+  EXPECT_THAT(ScenarioLoadError(GetParam().yaml), HasSubstr(GetParam().expected));
 }
 
 INSTANTIATE_TEST_SUITE_P(

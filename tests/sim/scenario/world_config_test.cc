@@ -6,20 +6,14 @@
 #include <string>
 
 #include "sim/scenario/scenario_yaml.h"
+#include "tests/test_utilities/scenario_errors.h"
 
 namespace dve {
 namespace {
 
 using ::testing::HasSubstr;
 
-std::string LoadError(const std::string& text) {
-  try {
-    LoadScenarioYaml(text, "bad.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using testing::ScenarioLoadError;
 
 TEST(WorldConfigTest, RelativePathsResolveAgainstTheRepositoryRoot) {
   EXPECT_TRUE(std::filesystem::exists(RepositoryRoot() + "/models/dark_room.xml"));
@@ -43,7 +37,7 @@ struct ValidationCase {
 class WorldRenderValidationTest : public ::testing::TestWithParam<ValidationCase> {};
 
 TEST_P(WorldRenderValidationTest, MessageNamesLineKeyAndValue) {
-  EXPECT_THAT(LoadError(GetParam().yaml), HasSubstr(GetParam().expected));
+  EXPECT_THAT(ScenarioLoadError(GetParam().yaml), HasSubstr(GetParam().expected));
 }
 
 INSTANTIATE_TEST_SUITE_P(
