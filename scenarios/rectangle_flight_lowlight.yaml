@@ -1,6 +1,7 @@
-# The paper's rectangle flight (4.8 m x 1.95 m) in low light: the default scenario.
-# Its world, trajectory, estimator and pass criteria join this file as those capabilities land;
-# every key not given here takes its documented default (`dve validate` prints them all).
+# The paper's rectangle flight (4.8 m x 1.95 m) in low light: the default scenario. The MPC flies
+# on the estimate of the multimodal estimator (gamma 0.5), fed by the simulated D435 at 10 Hz
+# and VN-100 at 200 Hz; the estimator starts from the true state at t = 0, so its world frame is
+# the plant's. Every key not given here takes its documented default (`dve validate` prints them).
 name: rectangle_flight_lowlight
 description: >-
   Khattak et al. (ISVC 2018) rectangle flight in the flight arena under low light, D435 at 10 Hz
@@ -23,10 +24,16 @@ sensors:
     gyro_bias_random_walk: 4.0e-6    # rad/s^2/sqrt(Hz), assumption (see ImuConfig)
     accel_noise_density: 1.37e-3     # m/s^2/sqrt(Hz), VN-100
     accel_bias_random_walk: 5.0e-5   # m/s^3/sqrt(Hz)
-# Flown truth-fed until the estimator closes the loop (control.feedback becomes "estimate"):
-# from the start pose, two laps of the rectangle at the start altitude.
+  camera:
+    illuminance_scale: 0.2           # low light: a fifth of the arena's nominal illuminance
+# 640 x 480 colour + depth; shadows off to keep the default run affordable on 2 cores.
+render:
+  width_px: 640
+  height_px: 480
+  shadows: false
+# From the start pose, two laps of the rectangle at the start altitude, flown on the estimate.
 control:
-  feedback: truth
+  feedback: estimate
 reference:
   kind: rectangle
   rectangle:
@@ -37,3 +44,13 @@ reference:
     corner_radius_m: 0.4
     speed_m_s: 0.5
     laps: 2
+estimator:
+  features:
+    selection:
+      gamma: 0.5                     # multimodal: visual and depth scores weighted equally
+# The issue's criteria for the paper's flight (not tuned to any run).
+pass_criteria:
+  ate_rmse_max_m: 0.10               # posyaw-aligned ATE RMSE
+  final_drift_max_percent: 1.5       # final error in % of the distance travelled
+  tracking_rms_max_m: 0.20           # true position against the reference
+  no_divergence: true

@@ -17,6 +17,7 @@ add_executable(dve
   dve/render_command.cc
   dve/score_command.cc
   dve/run_command.cc
+  dve/run_output.cc
   dve/bench_control_command.cc
   dve/bench_filter_command.cc
   dve/bench_features_command.cc

@@ -1,10 +1,13 @@
 #include "sim/loop/closed_loop.h"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "estimator/core/assert.h"
 #include "estimator/core/so3.h"
+#include "sim/loop/estimate_feedback.h"
+#include "sim/loop/onboard_sensors.h"
 #include "sim/loop/vehicle_geometry.h"
 
 namespace dve {
@@ -25,6 +28,27 @@ KinematicState ToKinematicState(const KinematicSample& s) {
   k.a_WB_W = s.a_WB_W;
   k.alpha_WB_B = s.dw_WB_B;
   return k;
+}
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double Degrees(double rad) { return rad / kDegToRad; }
+
+// The estimator's extrinsics from the vehicle model at its present pose: C and B in I.
+FilterExtrinsicsConfig ModelExtrinsics(const TruthState& truth, const Eigen::Isometry3d& X_WC) {
+  const Eigen::Matrix3d R_IW = truth.q_WI.conjugate().toRotationMatrix();
+  FilterExtrinsicsConfig e;
+  e.p_IC_m = R_IW * (X_WC.translation() - truth.p_WI);
+  e.rpy_IC_deg = so3::ToRollPitchYaw(Eigen::Quaterniond(R_IW * X_WC.linear())).unaryExpr(&Degrees);
+  e.p_IB_m = R_IW * (truth.p_WB - truth.p_WI);
+  e.rpy_IB_deg =
+      so3::ToRollPitchYaw(Eigen::Quaterniond(R_IW * truth.q_WB.toRotationMatrix()))
+          .unaryExpr(&Degrees);
+  return e;
 }
 
 }  // namespace
@@ -48,7 +72,15 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, std::string variant, RunRecorde
       plant_(Plant::Load(ModelFiles(scenario.world), scenario.rates.physics_period_ns())),
       clock_(scenario.rates.physics_period_ns()),
       control_schedule_("control", scenario.rates.control_period_ns()),
-      end_ns_(SecondsToNs(scenario.duration_s)) {}
+      end_ns_(SecondsToNs(scenario.duration_s)),
+      imu_schedule_("imu", scenario.rates.imu_period_ns()),
+      camera_schedule_("camera", scenario.rates.camera_period_ns()) {}
+
+ClosedLoop::~ClosedLoop() = default;
+
+const Estimator* ClosedLoop::estimator() const {
+  return estimate_feedback_ ? &estimate_feedback_->estimator() : nullptr;
+}
 
 std::unique_ptr<ClosedLoop> ClosedLoop::TruthFedFlight(const Scenario& scenario,
                                                        RunRecorder* recorder) {
@@ -69,6 +101,37 @@ std::unique_ptr<ClosedLoop> ClosedLoop::TruthFedFlight(const Scenario& scenario,
   return loop;
 }
 
+std::unique_ptr<ClosedLoop> ClosedLoop::EstimatorFedFlight(const Scenario& scenario,
+                                                            RunRecorder* recorder) {
+  std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "estimator_fed_flight", recorder));
+  const WorldConfig& world = scenario.world;
+  loop->plant_.Reset(world.start_p_WB,
+                     so3::FromRollPitchYaw(0.0, 0.0, world.start_yaw_deg * kDegToRad));
+  loop->AttachEstimator();
+  loop->reference_.emplace(MakeFlightReference(scenario.reference, world.start_p_WB));
+  loop->position_controller_ = std::make_unique<PositionController>(
+      scenario.control.mpc, ToSeconds(scenario.rates.control_period_ns()));
+  loop->attitude_controller_ = std::make_unique<AttitudeController>(
+      scenario.control.attitude, VehicleGeometry(loop->plant_));
+  loop->rotor_thrusts_N_ = loop->plant_.rotors().thrust_N();
+  loop->last_position_ = loop->plant_.Truth().p_WB;
+  loop->SenseAndEstimate();  // the IMU sample and the frame of t = 0
+  loop->ControlAndRecord();
+  loop->held_command_ = loop->pending_command_;
+  loop->timing_ = LoopTiming{};  // Run() is timed; the start (and its first render) is not
+  return loop;
+}
+
+void ClosedLoop::AttachEstimator() {
+  sensors_ = std::make_unique<OnboardSensors>(scenario_, plant_);
+  EstimatorConfig estimator = scenario_.estimator;
+  estimator.filter.extrinsics = ModelExtrinsics(plant_.Truth(), sensors_->CameraPose());
+  auto feedback = std::make_unique<EstimateFeedback>(estimator);
+  feedback->Start(plant_.Truth());
+  estimate_feedback_ = feedback.get();
+  feedback_ = std::move(feedback);
+}
+
 std::unique_ptr<ClosedLoop> ClosedLoop::HandheldPathRun(const Scenario& scenario,
                                                         RunRecorder* recorder) {
   std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "handheld_path", recorder));
@@ -76,14 +139,39 @@ std::unique_ptr<ClosedLoop> ClosedLoop::HandheldPathRun(const Scenario& scenario
   const KinematicSample start = loop->path_->At(0.0);
   loop->plant_.Reset(start.p_WB, start.q_WB);
   loop->last_position_ = start.p_WB;
+  if (scenario.control.feedback == "estimate") {
+    loop->AttachEstimator();
+    loop->SenseAndEstimate();
+  }
   loop->ControlAndRecord();
+  loop->timing_ = LoopTiming{};
   return loop;
 }
 
 std::unique_ptr<ClosedLoop> ClosedLoop::ForScenario(const Scenario& scenario,
                                                     RunRecorder* recorder) {
   if (scenario.reference.kind == "handheld") return HandheldPathRun(scenario, recorder);
-  return TruthFedFlight(scenario, recorder);  // control.feedback "truth" is the only choice yet
+  if (scenario.control.feedback == "estimate") return EstimatorFedFlight(scenario, recorder);
+  return TruthFedFlight(scenario, recorder);
+}
+
+std::string ClosedLoop::SensorWiring() const {
+  if (!sensors_) return "  2. sensors    none in this variant\n";
+  const RatesConfig& r = scenario_.rates;
+  const FilterExtrinsicsConfig& e = estimator()->filter().config().extrinsics;
+  std::ostringstream out;
+  out << "  2. sensors    " << r.imu_hz << " Hz  IMU model at site 'imu' (stream 'imu') -> "
+      << "Estimator::AddImu\n"
+      << "               " << r.camera_hz << " Hz  render '" << scenario_.render.camera << "' "
+      << scenario_.render.width_px << "x" << scenario_.render.height_px
+      << (scenario_.render.shadows ? " (shadows)" : "") << " -> low-light camera "
+      << "(illuminance scale " << scenario_.sensors.camera.illuminance_scale
+      << ", stream 'camera') + D435 depth (stream 'depth') -> front end (gamma "
+      << scenario_.estimator.features.selection.gamma << ") -> EKF\n"
+      << "               estimator W = plant W at t = 0 (started from the true state); "
+      << "extrinsics from the model: p_IC " << e.p_IC_m.transpose() << " m, rpy_IC "
+      << e.rpy_IC_deg.transpose() << " deg\n";
+  return out.str();
 }
 
 std::string ClosedLoop::Wiring() const {
@@ -99,13 +187,13 @@ std::string ClosedLoop::Wiring() const {
   if (path_) {
     out << "  1. plant      " << r.physics_hz << " Hz  kinematic: body placed on the hand-held "
         << "path (" << path_->duration_s() << " s), truth from its analytic derivatives\n";
-    out << "  2. sensors    none in this variant\n";
+    out << SensorWiring();
     out << "  3. control    none (carried by hand)\n";
   } else {
     out << "  1. plant      " << r.physics_hz << " Hz  attitude loop (true attitude and rates) "
         << "+ mixer -> rotor lag -> MuJoCo step; command held from the last control tick ("
         << kCommandDelayTicks << " tick delay)\n";
-    out << "  2. sensors    none in this variant\n";
+    out << SensorWiring();
     out << "  3. control    " << r.control_hz << " Hz  linear MPC ("
         << scenario_.control.mpc.horizon_steps
         << " x " << scenario_.control.mpc.prediction_step_s << " s, ALGLIB QuickQP, LQR fallback) "
@@ -125,10 +213,12 @@ void ClosedLoop::ControlAndRecord() {
 
   // 3. Control: reads only the feedback.
   FlightReferencePoint reference_point;
+  const Clock::time_point control_start = Clock::now();
   if (position_controller_) {
     pending_command_ = position_controller_->Update(t_s, feedback_->Current(), *reference_);
     reference_point = reference_->At(t_s);
   }
+  timing_.control_s += SecondsSince(control_start);
 
   // 4. Record and summarise.
   ++summary_.samples;
@@ -144,6 +234,7 @@ void ClosedLoop::ControlAndRecord() {
   }
   if (recorder_) {
     recorder_->RecordTruth(truth);
+    if (estimate_feedback_) recorder_->RecordEstimate(feedback_->Current());
     if (position_controller_) {
       recorder_->RecordFlight(t, reference_point, pending_command_, position_controller_->trace(),
                               rotor_thrusts_N_);
@@ -151,8 +242,40 @@ void ClosedLoop::ControlAndRecord() {
   }
 }
 
+void ClosedLoop::SenseAndEstimate() {
+  if (!sensors_) return;
+  const TimeNs t = clock_.now_ns();
+  if (imu_schedule_.FiresAt(t)) {
+    Clock::time_point start = Clock::now();
+    const ImuReading reading = sensors_->SampleImu();
+    timing_.sensors_s += SecondsSince(start);
+    start = Clock::now();
+    estimate_feedback_->AddImu(reading.sample);
+    timing_.filter_s += SecondsSince(start);
+    ++summary_.imu_samples;
+  }
+  if (camera_schedule_.FiresAt(t)) {
+    double render_s = 0.0, models_s = 0.0, front_end_s = 0.0, filter_s = 0.0;
+    const RgbdFrame frame = sensors_->CaptureRgbd(&render_s, &models_s);
+    FrameRecord record;
+    record.update = estimate_feedback_->AddRgbd(frame, &front_end_s, &filter_s);
+    record.mean_grey = sensors_->last_mean_grey();
+    record.render_mean_grey = sensors_->last_render_mean_grey();
+    timing_.render_s += render_s;
+    timing_.sensors_s += models_s;
+    timing_.front_end_s += front_end_s;
+    timing_.filter_s += filter_s;
+    ++summary_.camera_frames;
+    frames_.push_back(record);
+    if (recorder_) {
+      recorder_->RecordFrame(record.update.frame, record.mean_grey, record.render_mean_grey);
+    }
+  }
+}
+
 void ClosedLoop::Step() {
   // 1. Plant: the command computed at the last control tick is applied from this tick on.
+  const Clock::time_point physics_start = Clock::now();
   if (path_) {
     plant_.StepKinematic(ToKinematicState(path_->At(ToSeconds(clock_.now_ns() +
                                                                 clock_.period_ns()))));
@@ -167,8 +290,10 @@ void ClosedLoop::Step() {
   }
   clock_.Advance();
   DVE_DEMAND(plant_.time_ns() == clock_.now_ns());
+  timing_.physics_s += SecondsSince(physics_start);
 
-  // 2. Sensors: none in the truth-fed and hand-held variants.
+  // 2. Sensors into the estimator (estimator-fed flights only).
+  SenseAndEstimate();
 
   // 3 and 4.
   ControlAndRecord();
@@ -188,6 +313,12 @@ const LoopSummary& ClosedLoop::summary() const {
   if (position_controller_) summary_.controller = position_controller_->report();
   if (attitude_controller_) {
     summary_.mixer_saturated_ticks = attitude_controller_->saturated_ticks();
+  }
+  if (estimate_feedback_) {
+    const filter::Divergence& d = estimate_feedback_->estimator().divergence();
+    summary_.diverged = d.diverged;
+    summary_.divergence_t_s = d.diverged ? ToSeconds(d.t) : 0.0;
+    summary_.divergence_reason = d.reason;
   }
   return summary_;
 }

@@ -3,12 +3,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "estimator/core/estimate.h"
 #include "sim/control/attitude_controller.h"
 #include "sim/control/flight_reference.h"
 #include "sim/control/handheld_path.h"
 #include "sim/control/position_controller.h"
+#include "estimator/estimator.h"
 #include "sim/loop/clock.h"
 #include "sim/loop/loop_summary.h"
 #include "sim/loop/run_recorder.h"
@@ -38,12 +40,36 @@ class TruthFeedback : public StateFeedback {
   const Plant& plant_;
 };
 
+class EstimateFeedback;
+class OnboardSensors;
+
+/// Wall time spent in each part of a run [s], for the real-time factor breakdown. Kept apart
+/// from LoopSummary because it differs between equal runs.
+struct LoopTiming {
+  double physics_s = 0.0;    ///< attitude loop, mixer and MuJoCo step (or kinematic placement)
+  double render_s = 0.0;     ///< onboard RGB + depth render
+  double sensors_s = 0.0;    ///< camera, depth and IMU models
+  double front_end_s = 0.0;  ///< feature detection and description
+  double filter_s = 0.0;     ///< EKF propagation and updates
+  double control_s = 0.0;    ///< position controller
+};
+
+/// One camera frame as the estimator-fed loop saw it.
+struct FrameRecord {
+  EstimatorUpdateReport update;   ///< detected / matched / gated / used by modality
+  double mean_grey = 0.0;         ///< mean grey of the image the estimator saw [8-bit DN]
+  double render_mean_grey = 0.0;  ///< mean grey of the render before the camera model [DN]
+};
+
 /// The closed loop: one ordered step per physics tick (DESIGN.md "The closed loop").
 ///   1. the plant applies the command held from the last control tick (through the attitude
 ///      loop at the physics rate) and advances one tick; kinematic variants place the body on
 ///      its path instead;
-///   2. sensors fire on their own schedules and feed the state feedback (none yet: the
-///      truth-fed and hand-held variants have no sensors in the loop);
+///   2. sensors fire on their own schedules and feed the state feedback: in the estimator-fed
+///      flight the IMU model at rates.imu_hz goes to Estimator::AddImu, and at rates.camera_hz
+///      the onboard camera is rendered, passed through the low-light camera and D435 depth
+///      models and goes to the front end and the filter (the truth-fed and hand-held variants
+///      have no sensors in the loop);
 ///   3. the position controller fires at its rate, reads only the feedback, and its command is
 ///      held from the next tick on (one tick of command delay, kCommandDelayTicks);
 ///   4. the recorder logs truth, reference and commands at the control rate.
@@ -55,12 +81,21 @@ class ClosedLoop {
   /// MPC + attitude loop flying the plant on its true state (control.feedback: truth).
   static std::unique_ptr<ClosedLoop> TruthFedFlight(const Scenario& scenario,
                                                     RunRecorder* recorder);
+  /// MPC + attitude loop flying the plant on the estimator's output (control.feedback:
+  /// estimate). The estimator starts from the true state at t = 0 (EstimateFeedback), with
+  /// estimator.filter.extrinsics replaced by the vehicle model's camera and IMU mounting.
+  static std::unique_ptr<ClosedLoop> EstimatorFedFlight(const Scenario& scenario,
+                                                        RunRecorder* recorder);
   /// The sensor unit carried along reference.handheld, moved kinematically; no controller.
+  /// With control.feedback: estimate the sensors and the estimator run along (as in the
+  /// estimator-fed flight), and their estimate is recorded; nothing reads it.
   static std::unique_ptr<ClosedLoop> HandheldPathRun(const Scenario& scenario,
                                                      RunRecorder* recorder);
   /// The variant the scenario asks for (reference.kind handheld, else control.feedback).
   static std::unique_ptr<ClosedLoop> ForScenario(const Scenario& scenario,
                                                  RunRecorder* recorder);
+
+  ~ClosedLoop();
 
   /// Stages, rates, frames and seed, as printed at start.
   std::string Wiring() const;
@@ -74,12 +109,21 @@ class ClosedLoop {
   TimeNs now_ns() const { return clock_.now_ns(); }
   const Plant& plant() const { return plant_; }
   const LoopSummary& summary() const;
+  /// Wall time per part of the run so far.
+  const LoopTiming& timing() const { return timing_; }
+  /// Every camera frame so far (estimator runs only).
+  const std::vector<FrameRecord>& frames() const { return frames_; }
+  /// The estimator (estimator runs only, else null).
+  const Estimator* estimator() const;
   /// The attitude command the plant applies on the next tick.
   const AttitudeCommand& held_command() const { return held_command_; }
 
  private:
   ClosedLoop(const Scenario& scenario, std::string variant, RunRecorder* recorder);
   void ControlAndRecord();  // stages 3 and 4 at the present tick
+  void SenseAndEstimate();  // stage 2 at the present tick
+  void AttachEstimator();
+  std::string SensorWiring() const;   // onboard sensors and the estimator, started from the truth
 
   Scenario scenario_;
   std::string variant_;
@@ -97,10 +141,17 @@ class ClosedLoop {
   AttitudeCommand held_command_;     // applied by the plant on this tick
   AttitudeCommand pending_command_;  // computed at the last control tick, held from the next
   Eigen::VectorXd rotor_thrusts_N_;  // what the attitude loop asked of the rotors last tick
+  // Estimator-fed flights.
+  std::unique_ptr<OnboardSensors> sensors_;
+  EstimateFeedback* estimate_feedback_ = nullptr;  // the feedback_, when it is the estimate
+  Schedule imu_schedule_;
+  Schedule camera_schedule_;
+  std::vector<FrameRecord> frames_;
   // Hand-held runs.
   std::optional<HandheldPath> path_;
 
   mutable LoopSummary summary_;
+  LoopTiming timing_;
   double squared_error_sum_ = 0.0;
   Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
 };

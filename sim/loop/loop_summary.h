@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "sim/control/position_controller.h"
 
@@ -18,6 +19,12 @@ struct LoopSummary {
   double path_length_m = 0.0;      ///< distance travelled by B [m]
   PositionControllerReport controller;  ///< MPC solves and LQR fallbacks (flights)
   long mixer_saturated_ticks = 0;  ///< physics ticks on which the mixer gave something up
+  // Estimator-fed flights.
+  long imu_samples = 0;            ///< IMU samples given to the estimator
+  long camera_frames = 0;          ///< RGB-D frames given to the estimator
+  bool diverged = false;           ///< the estimator declared divergence
+  double divergence_t_s = 0.0;     ///< when [s]
+  std::string divergence_reason;   ///< why (estimator/filter/frame_report.h Divergence)
 };
 
 }  // namespace dve

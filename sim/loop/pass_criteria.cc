@@ -15,7 +15,8 @@ std::string Format(double value, const char* unit) {
 }  // namespace
 
 std::vector<CriterionResult> CheckPassCriteria(const Scenario& scenario,
-                                               const LoopSummary& summary) {
+                                               const LoopSummary& summary,
+                                               const EstimateScore* estimate) {
   const PassCriteriaConfig& c = scenario.pass_criteria;
   std::vector<CriterionResult> results;
   if (c.tracking_rms_max_m > 0.0) {
@@ -37,6 +38,26 @@ std::vector<CriterionResult> CheckPassCriteria(const Scenario& scenario,
                        Format(mpc.roll_max_deg, "deg"), roll <= mpc.roll_max_deg});
     results.push_back({"tilt_within_limits (pitch)", Format(pitch, "deg"),
                        Format(mpc.pitch_max_deg, "deg"), pitch <= mpc.pitch_max_deg});
+  }
+  if (c.ate_rmse_max_m > 0.0) {
+    results.push_back({"ate_rmse_max_m",
+                       estimate ? Format(estimate->ate_rmse_m, "m") : "no estimate",
+                       Format(c.ate_rmse_max_m, "m"),
+                       estimate && estimate->ate_rmse_m <= c.ate_rmse_max_m});
+  }
+  if (c.final_drift_max_percent > 0.0) {
+    results.push_back({"final_drift_max_percent",
+                       estimate ? Format(estimate->final_drift_percent, "%") : "no estimate",
+                       Format(c.final_drift_max_percent, "%"),
+                       estimate && estimate->final_drift_percent <= c.final_drift_max_percent});
+  }
+  if (c.no_divergence) {
+    results.push_back({"no_divergence",
+                       !estimate        ? "no estimate"
+                       : summary.diverged ? "diverged at " + Format(summary.divergence_t_s, "s") +
+                                                ": " + summary.divergence_reason
+                                          : "never diverged",
+                       "never diverged", estimate && !summary.diverged});
   }
   return results;
 }

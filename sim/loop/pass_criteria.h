@@ -16,8 +16,16 @@ struct CriterionResult {
   bool passed = false;
 };
 
-/// The criteria the scenario sets (bounds of 0 and `false` flags are not checked).
+/// How the estimate of an estimator-fed run scored against the truth (sim/eval).
+struct EstimateScore {
+  double ate_rmse_m = 0.0;            ///< posyaw-aligned ATE RMSE [m]
+  double final_drift_percent = 0.0;   ///< posyaw-aligned final error / distance [%]
+};
+
+/// The criteria the scenario sets (bounds of 0 and `false` flags are not checked). Estimator
+/// criteria fail when `estimate` is null (the run had no estimate to score).
 std::vector<CriterionResult> CheckPassCriteria(const Scenario& scenario,
-                                               const LoopSummary& summary);
+                                               const LoopSummary& summary,
+                                               const EstimateScore* estimate = nullptr);
 
 }  // namespace dve

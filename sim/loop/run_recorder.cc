@@ -79,6 +79,52 @@ void RunRecorder::RecordTruth(const TruthState& truth) {
   std::fputc('\n', tum);
 }
 
+void RunRecorder::Flush() {
+  for (const std::unique_ptr<File>* f : {&truth_csv_, &truth_tum_, &reference_csv_,
+                                         &reference_tum_, &commands_csv_, &estimate_csv_,
+                                         &estimate_tum_, &frames_csv_}) {
+    if (*f) std::fflush((*f)->handle);
+  }
+}
+
+void RunRecorder::RecordEstimate(const StateEstimate& x) {
+  std::FILE* csv = Open(estimate_csv_, "estimate.csv",
+                        "t_s,p_x,p_y,p_z,q_w,q_x,q_y,q_z,v_x,v_y,v_z,sigma_p_x,sigma_p_y,"
+                        "sigma_p_z,sigma_roll,sigma_pitch,sigma_yaw,status\n")
+                       .handle;
+  const Eigen::Quaterniond& q = x.q_WB;
+  std::fputs(Seconds(x.t).c_str(), csv);
+  PrintVector(csv, x.p_WB, ",");
+  PrintVector(csv, Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()), ",");
+  PrintVector(csv, x.v_WB_W, ",");
+  PrintVector(csv, x.covariance.diagonal().head<6>().cwiseMax(0.0).cwiseSqrt(), ",");
+  std::fprintf(csv, ",%d\n", static_cast<int>(x.status));
+
+  std::FILE* tum =
+      Open(estimate_tum_, "estimate.tum", "# timestamp tx ty tz qx qy qz qw\n").handle;
+  std::fputs(Seconds(x.t).c_str(), tum);
+  PrintVector(tum, x.p_WB, " ");
+  PrintVector(tum, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()), " ");
+  std::fputc('\n', tum);
+}
+
+void RunRecorder::RecordFrame(const filter::FrameReport& r, double mean_grey,
+                              double render_mean_grey) {
+  std::FILE* csv =
+      Open(frames_csv_, "frames.csv",
+           "t_s,detected_visual,detected_depth,detected_multimodal,matched_visual,"
+           "matched_depth,matched_multimodal,gated_visual,gated_depth,gated_multimodal,"
+           "used_visual,used_depth,used_multimodal,initialised_visual,initialised_depth,"
+           "initialised_multimodal,tracked,mean_grey,render_mean_grey\n")
+          .handle;
+  std::fputs(Seconds(r.t).c_str(), csv);
+  for (const filter::ModalityCounts* c : {&r.detected, &r.matched, &r.gated, &r.used,
+                                          &r.initialised}) {
+    std::fprintf(csv, ",%d,%d,%d", c->counts[0], c->counts[1], c->counts[2]);
+  }
+  std::fprintf(csv, ",%d,%.4f,%.4f\n", r.tracked_after, mean_grey, render_mean_grey);
+}
+
 void RunRecorder::RecordFlight(TimeNs t, const FlightReferencePoint& reference,
                                const AttitudeCommand& command,
                                const PositionControllerTrace& trace,
@@ -137,6 +183,13 @@ void RunRecorder::WriteReport(const std::string& scenario_name, std::uint64_t se
                           {"bound_active_updates", s.controller.bound_active_updates},
                           {"max_qp_iterations", s.controller.max_qp_iterations}};
   report["mixer_saturated_ticks"] = s.mixer_saturated_ticks;
+  if (s.camera_frames > 0) {
+    report["estimator"] = {{"camera_frames", s.camera_frames},
+                           {"imu_samples", s.imu_samples},
+                           {"diverged", s.diverged},
+                           {"divergence_t_s", s.divergence_t_s},
+                           {"divergence_reason", s.divergence_reason}};
+  }
   WriteText("report.json", report.dump(2) + "\n");
 }
 

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "estimator/core/estimate.h"
+#include "estimator/filter/frame_report.h"
 #include "sim/control/attitude_controller.h"
 #include "sim/control/flight_reference.h"
 #include "sim/control/position_controller.h"
@@ -20,6 +22,12 @@ namespace dve {
 ///   reference.csv   flights: the reference at the control rate: t, p, v, a, yaw
 ///   reference.tum   flights: reference poses (level, reference yaw) in TUM format
 ///   commands.csv    flights: attitude command, MPC input and disturbance, rotor thrusts
+///   estimate.csv    estimator-fed flights: the estimate at the control rate: t, p_WB, q_WB
+///                   (w x y z), v_WB_W, position and attitude sigmas, status
+///   estimate.tum    the estimated poses in TUM format
+///   frames.csv      estimator-fed flights: per camera frame, features detected / matched /
+///                   gated / used / initialised by modality (visual, depth, multimodal),
+///                   tracked, and the mean grey level before and after the camera model
 ///   report.json     the LoopSummary and what the run was
 /// Numbers are printed with fixed formats, so equal runs give byte-identical files.
 class RunRecorder {
@@ -37,6 +45,12 @@ class RunRecorder {
   void RecordFlight(TimeNs t, const FlightReferencePoint& reference,
                     const AttitudeCommand& command, const PositionControllerTrace& trace,
                     const Eigen::VectorXd& rotor_thrusts_N);
+  void RecordEstimate(const StateEstimate& estimate);
+  /// One camera frame: the filter's report and the mean grey levels [8-bit DN].
+  void RecordFrame(const filter::FrameReport& report, double mean_grey,
+                   double render_mean_grey);
+  /// Flushes every open file, so they can be read while the recorder lives.
+  void Flush();
   /// Writes report.json; `variant` names the loop, `wiring` is what it printed at start.
   void WriteReport(const std::string& scenario_name, std::uint64_t seed,
                    const std::string& variant, const LoopSummary& summary) const;
@@ -46,7 +60,8 @@ class RunRecorder {
   File& Open(std::unique_ptr<File>& file, const std::string& name, const char* header);
 
   std::string directory_;
-  std::unique_ptr<File> truth_csv_, truth_tum_, reference_csv_, reference_tum_, commands_csv_;
+  std::unique_ptr<File> truth_csv_, truth_tum_, reference_csv_, reference_tum_, commands_csv_, estimate_csv_,
+      estimate_tum_, frames_csv_;
 };
 
 }  // namespace dve

@@ -68,7 +68,7 @@ void AttitudeControlConfig::Validate() const {
 }
 
 void ControlConfig::Validate() const {
-  RequireOneOf("feedback", feedback, {"truth"});
+  RequireOneOf("feedback", feedback, {"truth", "estimate"});
   ValidateNested("mpc", mpc);
   ValidateNested("attitude", attitude);
 }

@@ -129,7 +129,8 @@ struct AttitudeControlConfig {
 /// The flight controller: what it is fed and how it is tuned.
 struct ControlConfig {
   /// What the position controller reads: "truth" (the plant's true state, for controller
-  /// tests). The estimator's output joins as "estimate" when the estimator exists.
+  /// tests) or "estimate" (the estimator under test, fed by the simulated IMU and RGB-D
+  /// camera; truth is still recorded for scoring).
   std::string feedback = "truth";
   MpcConfig mpc;
   AttitudeControlConfig attitude;

@@ -3,12 +3,15 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "sim/loop/closed_loop.h"
+#include "sim/render/egl_context.h"
 #include "sim/loop/pass_criteria.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/dve/commands.h"
+#include "tools/dve/run_output.h"
 
 namespace dve::cli {
 namespace {
@@ -44,6 +47,12 @@ int Run(const RunOptions& options) {
   } catch (const MujocoError& e) {
     std::cerr << "dve run: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const ConfigError& e) {
+    std::cerr << options.scenario << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const EglError& e) {
+    std::cerr << "dve run: " << e.what() << "\n";
+    return kExitBadInput;
   }
   std::cout << loop->Wiring() << std::flush;
 
@@ -54,8 +63,15 @@ int Run(const RunOptions& options) {
   const LoopSummary& s = loop->summary();
   recorder.WriteReport(scenario.name, scenario.seed, loop->variant(), s);
 
-  std::printf("simulated %.3f s in %.3f s wall: %.1fx real time\n", s.simulated_s, wall_s,
+  std::printf("simulated %.3f s in %.3f s wall: %.2fx real time\n", s.simulated_s, wall_s,
               s.simulated_s / wall_s);
+  const LoopTiming& t = loop->timing();
+  const double parts = t.physics_s + t.render_s + t.sensors_s + t.front_end_s + t.filter_s +
+                       t.control_s;
+  std::printf("time: render %.2f s, sensor models %.2f s, front end %.2f s, filter %.2f s, "
+              "control %.2f s, physics %.2f s, other %.2f s\n",
+              t.render_s, t.sensors_s, t.front_end_s, t.filter_s, t.control_s, t.physics_s,
+              wall_s - parts);
   if (loop->variant() != "handheld_path") {
     std::printf("tracking error: %.4f m RMS, %.4f m max; max |roll| %.2f deg, |pitch| %.2f deg\n",
                 s.tracking_rms_m, s.tracking_max_m, s.max_abs_roll_rad * 180.0 / M_PI,
@@ -67,8 +83,24 @@ int Run(const RunOptions& options) {
   } else {
     std::printf("path: %.2f m in %.1f s\n", s.path_length_m, s.simulated_s);
   }
+  std::optional<RunScore> score;
+  if (loop->estimator() != nullptr) {
+    recorder.Flush();
+    score = ScoreRun(out);
+    std::printf("estimate: ATE RMSE %.4f m (posyaw), %.4f m (no alignment); final drift %.3f %% "
+                "of %.2f m; %s\n",
+                score->posyaw.ate.translation_m.rmse, score->none.ate.translation_m.rmse,
+                score->posyaw.drift.final_error_percent,
+                score->posyaw.drift.distance_travelled_m,
+                s.diverged ? ("diverged at " + std::to_string(s.divergence_t_s) + " s: " +
+                              s.divergence_reason).c_str()
+                           : "no divergence");
+  }
+  const std::vector<CriterionResult> criteria =
+      CheckPassCriteria(scenario, s, score ? &score->criteria : nullptr);
+  if (score) WriteRunOutput(scenario, *loop, *score, criteria, out);
   bool passed = true;
-  for (const CriterionResult& c : CheckPassCriteria(scenario, s)) {
+  for (const CriterionResult& c : criteria) {
     std::printf("%s %s: %s (limit %s)\n", c.passed ? "PASS" : "FAIL", c.name.c_str(),
                 c.measured.c_str(), c.limit.c_str());
     passed = passed && c.passed;

@@ -156,5 +156,47 @@ TEST(ClosedLoopTest, EqualRunsWriteByteIdenticalRunDirectories) {
   EXPECT_EQ(std::count(tum.begin(), tum.end(), '\n'), 302);
 }
 
+// The default scenario, estimator-fed, shortened to 2 s at 320 x 240 so a test can afford it.
+Scenario ShortEstimatorFlight() {
+  Scenario s = LoadScenarioFile("scenarios/rectangle_flight_lowlight.yaml");
+  s.duration_s = 2.0;
+  s.render.width_px = 320;
+  s.render.height_px = 240;
+  return s;
+}
+
+TEST(ClosedLoopTest, EstimatorFedFlightFeedsTheEstimatorAtItsRates) {
+  const Scenario scenario = ShortEstimatorFlight();
+  auto loop = ClosedLoop::ForScenario(scenario, nullptr);
+  EXPECT_EQ(loop->variant(), "estimator_fed_flight");
+  ASSERT_NE(loop->estimator(), nullptr);
+  EXPECT_NE(loop->Wiring().find("Estimator::AddImu"), std::string::npos);
+  loop->Run();
+  const LoopSummary& s = loop->summary();
+  EXPECT_EQ(s.imu_samples, 401);   // 200 Hz over 2 s, t = 0 included
+  EXPECT_EQ(s.camera_frames, 21);  // 10 Hz over 2 s, t = 0 included
+  ASSERT_EQ(loop->frames().size(), 21u);
+  // The first frame (t = 0) fills the empty filter with new features.
+  EXPECT_GT(loop->frames().front().update.frame.detected.Total(), 0);
+  EXPECT_GT(loop->frames().front().update.frame.initialised.Total(), 0);
+  EXPECT_EQ(loop->estimator()->Estimate().t, loop->now_ns());  // the filter kept up
+  EXPECT_GT(loop->timing().render_s, 0.0);
+}
+
+TEST(ClosedLoopTest, EqualEstimatorRunsWriteByteIdenticalEstimates) {
+  const Scenario scenario = ShortEstimatorFlight();
+  const std::string base = testing::TempDir() + "/estimator_determinism";
+  for (const char* run : {"/a", "/b"}) {
+    RunRecorder recorder(base + run);
+    auto loop = ClosedLoop::EstimatorFedFlight(scenario, &recorder);
+    loop->Run();
+  }
+  for (const char* file : {"truth.tum", "estimate.tum", "estimate.csv", "frames.csv"}) {
+    const std::string a = ReadFile(base + "/a/" + file);
+    EXPECT_FALSE(a.empty()) << file;
+    EXPECT_EQ(a, ReadFile(base + "/b/" + file)) << file;
+  }
+}
+
 }  // namespace
 }  // namespace dve

@@ -35,8 +35,8 @@ TEST_P(ControlConfigTest, NamesTheKeyAndTheProblem) {
 INSTANTIATE_TEST_SUITE_P(
     EveryCheck, ControlConfigTest,
     ::testing::Values(
-        BadValue{"  feedback: estimate\n",
-                 "control.feedback: must be one of {truth}, got 'estimate'"},
+        BadValue{"  feedback: estimator\n",
+                 "control.feedback: must be one of {truth, estimate}, got 'estimator'"},
         BadValue{"  mpc: {mass_kg: 0}\n", "control.mpc.mass_kg: must be > 0, got 0"},
         BadValue{"  mpc: {roll_time_constant_s: -1}\n",
                  "control.mpc.roll_time_constant_s: must be > 0"},

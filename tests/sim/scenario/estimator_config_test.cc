@@ -49,6 +49,10 @@ TEST_P(EstimatorValidationTest, MessageNamesLineKeyAndValue) {
 INSTANTIATE_TEST_SUITE_P(
     EveryMessage, EstimatorValidationTest,
     ::testing::Values(
+        // estimator.filter: its messages are tested in filter_config_test; one here shows
+        // the scenario names them with file, line and the full key path.
+        ValidationCase{"estimator:\n  filter:\n    features:\n      gate_chi2: 0\n",
+                       "bad.yaml:4: estimator.filter.features.gate_chi2: must be > 0, got 0"},
         ValidationCase{"estimator:\n  features:\n    visual:\n      max_keypoints: 0\n",
                        "bad.yaml:4: estimator.features.visual.max_keypoints: must be in [1, 100000], got 0"},
         ValidationCase{"estimator:\n  features:\n    visual:\n      pyramid_levels: 17\n",

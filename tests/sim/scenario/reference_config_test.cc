@@ -100,12 +100,18 @@ TEST(ReferenceConfigTest, PassCriteriaRejectNegativeBounds) {
               HasSubstr("pass_criteria.tracking_rms_max_m: must be >= 0"));
   EXPECT_THAT(LoadError("pass_criteria: {tracking_error_max_m: -1}\n"),
               HasSubstr("pass_criteria.tracking_error_max_m: must be >= 0"));
+  EXPECT_THAT(LoadError("pass_criteria: {ate_rmse_max_m: -1}\n"),
+              HasSubstr("pass_criteria.ate_rmse_max_m: must be >= 0"));
+  EXPECT_THAT(LoadError("pass_criteria: {final_drift_max_percent: -1}\n"),
+              HasSubstr("pass_criteria.final_drift_max_percent: must be >= 0"));
 }
 
 TEST(ReferenceConfigTest, ShippedScenariosLoad) {
   for (const char* file : {"scenarios/rectangle_flight_truth.yaml",
                            "scenarios/dark_room_handheld_path.yaml",
-                           "scenarios/rectangle_flight_lowlight.yaml"}) {
+                           "scenarios/rectangle_flight_lowlight.yaml",
+                           "scenarios/rectangle_flight_dark.yaml",
+                           "scenarios/dark_room_handheld.yaml"}) {
     EXPECT_NO_THROW(LoadScenarioFile(file)) << file;
   }
 }

@@ -1,0 +1,55 @@
+# The paper's second experiment: the sensor unit carried at walking pace around the 7.6 x 5 x
+# 2.3 m dark room, past the furniture, through areas where the camera sees almost nothing and
+# the furniture gives depth. The body is moved kinematically (truth and IMU truth from the
+# path's analytic derivatives); the estimator runs on the simulated D435 and VN-100 along
+# (control.feedback: estimate; nothing reads it) and is scored against the truth.
+name: dark_room_handheld
+description: >-
+  Hand-held loop through the dark room at walking speed with the multimodal estimator.
+seed: 1
+duration_s: 22.0
+rates:
+  physics_hz: 1000.0
+  control_hz: 100.0
+world:
+  model: models/dark_room.xml
+  vehicle: models/hexarotor.xml
+  # Dim overall, and the north half nearly black: there the camera sees almost nothing and the
+  # furniture's depth edges carry the estimator.
+  lighting:
+    light_scale: 0.3
+    lights: [{name: light_ne, scale: 0.0}, {name: light_nw, scale: 0.05}]
+control:
+  feedback: estimate               # run the estimator along the path (no controller)
+render:
+  width_px: 640
+  height_px: 480
+  shadows: false
+reference:
+  kind: handheld
+  handheld:
+    walking_speed_m_s: 0.8
+    step_frequency_hz: 1.8
+    bob_amplitude_m: 0.015
+    sway_amplitude_m: 0.01
+    roll_amplitude_deg: 2.0
+    pitch_amplitude_deg: 2.0
+    yaw_amplitude_deg: 3.0
+    ramp_s: 1.0
+    # Counter-clockwise around the room's middle, 1.3-1.5 m above the floor, looking ahead.
+    waypoints:
+      - {position: [-0.5, -1.6, 1.4], yaw_deg: 0.0}
+      - {position: [1.5, -1.7, 1.4], yaw_deg: 10.0}
+      - {position: [2.6, -0.3, 1.5], yaw_deg: 80.0}
+      - {position: [1.6, 1.5, 1.4], yaw_deg: 160.0}
+      - {position: [-0.6, 1.4, 1.3], yaw_deg: 180.0}
+      - {position: [-2.6, 0.8, 1.4], yaw_deg: 230.0}
+      - {position: [-2.3, -1.4, 1.5], yaw_deg: 320.0}
+      - {position: [-0.5, -1.6, 1.4], yaw_deg: 360.0}
+estimator:
+  features:
+    selection:
+      gamma: 0.5
+pass_criteria:
+  ate_rmse_max_m: 0.15               # the issue's criterion for the hand-held run
+  no_divergence: true

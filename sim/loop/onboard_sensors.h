@@ -1,0 +1,57 @@
+#pragma once
+
+#include <memory>
+
+#include "estimator/core/measurements.h"
+#include "sim/physics/plant.h"
+#include "sim/random/random_stream.h"
+#include "sim/render/lighting.h"
+#include "sim/render/renderer.h"
+#include "sim/scenario/scenario_config.h"
+#include "sim/sensors/d435_depth.h"
+#include "sim/sensors/imu_model.h"
+#include "sim/sensors/low_light_camera.h"
+
+namespace dve {
+
+/// What the vehicle's sensors produce for the estimator, from the plant's truth: the VN-100
+/// model at the IMU site, and the onboard camera rendered, then passed through the low-light
+/// camera model and the D435 depth model. Each model draws from its own named stream of the
+/// scenario's root seed ("imu", "camera", "depth"), so a seed reproduces every sample.
+class OnboardSensors {
+ public:
+  /// Applies world.lighting and render.camera_pitch_deg to `plant`'s model and opens the
+  /// renderer on it; `plant` must outlive this. Throws ConfigError (key under world.lighting
+  /// or sensors.*), MujocoError, EglError.
+  OnboardSensors(const Scenario& scenario, Plant& plant);
+
+  /// One IMU sample of the present truth.
+  ImuReading SampleImu();
+
+  /// One RGB-D frame of the present state: the render, then the sensor models. `render_s` and
+  /// `models_s`, when given, receive the wall time of each part [s].
+  RgbdFrame CaptureRgbd(double* render_s = nullptr, double* models_s = nullptr);
+
+  /// Mean grey level of the last colour image the estimator saw [8-bit DN].
+  double last_mean_grey() const { return last_mean_grey_; }
+  /// Mean grey level of the last render, before the camera model [8-bit DN].
+  double last_render_mean_grey() const { return last_render_mean_grey_; }
+  /// Pose of the colour camera's optical frame C in W.
+  Eigen::Isometry3d CameraPose() const;
+
+ private:
+  const Scenario& scenario_;
+  Plant& plant_;
+  std::unique_ptr<LightingControl> lighting_;
+  std::unique_ptr<Renderer> renderer_;
+  LowLightCamera camera_;
+  D435DepthModel depth_model_;
+  ImuModel imu_;
+  RandomStream camera_stream_;
+  RandomStream depth_stream_;
+  CameraImage camera_image_;  // buffers reused between frames
+  double last_mean_grey_ = 0.0;
+  double last_render_mean_grey_ = 0.0;
+};
+
+}  // namespace dve

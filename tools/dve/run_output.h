@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/eval/score.h"
+#include "sim/loop/closed_loop.h"
+#include "sim/loop/pass_criteria.h"
+
+namespace dve::cli {
+
+/// The estimate of a finished estimator run scored against its truth, as both lie in the run
+/// directory (truth.tum, estimate.tum; same timestamps, so association is exact).
+struct RunScore {
+  eval::Score posyaw;  ///< posyaw (4-DoF) alignment, as rpg for visual-inertial estimates
+  eval::Score none;    ///< no alignment: estimator W = plant W at the start
+  EstimateScore criteria;  ///< what the pass criteria read (posyaw)
+};
+
+/// Reads the run's trajectories and scores them. Throws std::invalid_argument when fewer
+/// than 3 poses match.
+RunScore ScoreRun(const std::string& run_dir);
+
+/// Writes metrics.json, top_view.png, axis_error.png, features.png, light.png and
+/// report.html into the run directory.
+void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunScore& score,
+                    const std::vector<CriterionResult>& criteria, const std::string& run_dir);
+
+}  // namespace dve::cli
