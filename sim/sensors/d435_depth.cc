@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 #include <stdexcept>
@@ -39,18 +40,24 @@ struct Measurement {
     return RoundNearest(fb / disparity * inv_unit) * unit;
   }
 
-  /// The whole row; branch-free, so the compiler vectorises it.
+  /// The whole row in single precision (four pixels per SSE instruction, and float division is
+  /// much cheaper than double); branch-free, so the compiler vectorises it. Float keeps the
+  /// disparity to 1e-6 px and the depth to 1 um, far below the 1/32 px and 1 mm steps.
   void Row(const float* z, const float* unit_noise, int n, float* out) const {
+    constexpr float kMagic = 0x1.8p23f;  // as RoundNearest, for |x| < 2^22
+    const auto round = [](float x) { return (x + kMagic) - kMagic; };
+    const float fb_f = static_cast<float>(fb), sigma_f = static_cast<float>(sigma_d);
+    const float step_f = static_cast<float>(step), inv_step_f = static_cast<float>(inv_step);
+    const float unit_f = static_cast<float>(unit), inv_unit_f = static_cast<float>(inv_unit);
     if (step > 0.0) {
       for (int i = 0; i < n; ++i) {
-        const double disparity =
-            RoundNearest((fb / z[i] + sigma_d * unit_noise[i]) * inv_step) * step;
-        out[i] = static_cast<float>(RoundNearest(fb / disparity * inv_unit) * unit);
+        const float disparity = round((fb_f / z[i] + sigma_f * unit_noise[i]) * inv_step_f) * step_f;
+        out[i] = round(fb_f / disparity * inv_unit_f) * unit_f;
       }
     } else {
       for (int i = 0; i < n; ++i) {
-        const double disparity = fb / z[i] + sigma_d * unit_noise[i];
-        out[i] = static_cast<float>(RoundNearest(fb / disparity * inv_unit) * unit);
+        const float disparity = fb_f / z[i] + sigma_f * unit_noise[i];
+        out[i] = round(fb_f / disparity * inv_unit_f) * unit_f;
       }
     }
   }
@@ -96,7 +103,8 @@ struct Scratch {
   cv::Mat white, smooth, near_depth, far_depth, no_return_as_far;
   std::vector<double> xs, ys;
   std::vector<float> measured_row;
-  std::vector<double> grazing_row;
+  std::vector<float> grazing_row;
+  std::vector<std::uint8_t> artefact_row;
 };
 
 /// For pixel c of a row: the dot product of the surface normal with the pixel's ray, and the
@@ -124,10 +132,56 @@ inline NormalAndRay SurfaceNormalAndRay(const float* z_up, const float* z_row, c
 /// squares (cos^2 start |n|^2 |ray|^2 - (n . ray)^2) so that no square root is needed. Pixels
 /// with a neighbour that has no return get a meaningless value; the caller checks them.
 void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const double* xs,
-                double yu, double yc, double yd, double cos_start_sq, int n, double* out) {
+                double yu, double yc, double yd, double cos_start_sq, int n, float* out) {
   for (int c = 1; c + 1 < n; ++c) {
     const NormalAndRay nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
-    out[c] = cos_start_sq * nr.norms_sq - nr.dot * nr.dot;
+    out[c] = static_cast<float>(cos_start_sq * nr.norms_sq - nr.dot * nr.dot);
+  }
+}
+
+/// What decides the fate of a pixel without artefacts (steps 3 to 5), as floats.
+struct Validity {
+  bool left_band;
+  float band_fb;  ///< fx B [px m]: the left band is u < fx B / z - 1/2
+  float min_range, max_range;
+  float jump;  ///< edge_jump_fraction
+};
+
+/// Fate and output of every pixel of a row as if it had no artefact, branch-free so that it
+/// vectorises; artefact[c] = 1 marks the pixels with a return that are on a discontinuity or
+/// beyond the grazing start angle, which the caller then redoes one by one. Most pixels have
+/// no artefact, so this pass is the whole cost for them.
+void ValidRow(const Validity& v, const float* z, const float* measured, const float* near,
+              const float* far, const float* grazing, int n, float* out, std::uint8_t* fate,
+              std::uint8_t* artefact) {
+  // Written with all-ones/all-zeros integer masks instead of conditions: GCC vectorises
+  // that, not a chain of ?: (control flow).
+  constexpr std::int32_t kNone = int(DepthPixelFate::kNoReturn);
+  constexpr std::int32_t kOut = int(DepthPixelFate::kOutOfRange);
+  constexpr std::int32_t kBand = int(DepthPixelFate::kLeftBand);
+  static_assert(int(DepthPixelFate::kValid) == 0, "a valid pixel has no fate bits");
+  const auto mask = [](bool b) { return -static_cast<std::int32_t>(b); };
+  // The limits in locals: the stores below could alias `v`, which would force reloads.
+  const std::int32_t band_on = mask(v.left_band);
+  const float band_fb = v.band_fb, min_range = v.min_range, max_range = v.max_range;
+  const float jump = v.jump;
+  for (int c = 0; c < n; ++c) {
+    const float zc = z[c], mc = measured[c];
+    const std::int32_t hit = mask(zc > 0.0f);
+    const std::int32_t band = band_on & mask((static_cast<float>(c) + 0.5f) * zc < band_fb);
+    const std::int32_t in_range = mask((mc >= min_range) & (mc <= max_range));
+    // No return, else the band, else out of range, else valid.
+    fate[c] = static_cast<std::uint8_t>((~hit & kNone) | (hit & band & kBand) |
+                                        (hit & ~band & ~in_range & kOut));
+    std::int32_t out_bits;  // the measured depth where valid, else +0.0f (all bits zero)
+    std::memcpy(&out_bits, &mc, sizeof out_bits);
+    out_bits &= hit & ~band & in_range;
+    std::memcpy(&out[c], &out_bits, sizeof out_bits);
+  }
+  // A loop of its own: with these loads in the loop above, GCC 12 vectorises neither.
+  for (int c = 0; c < n; ++c) {
+    const bool edge = far[c] - near[c] > jump * near[c];
+    artefact[c] = static_cast<std::uint8_t>((z[c] > 0.0f) & (edge | (grazing[c] > 0.0f)));
   }
 }
 
@@ -197,7 +251,12 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   scratch.measured_row.resize(cols);
   float* const measured_row = scratch.measured_row.data();
   scratch.grazing_row.resize(cols);
-  double* const grazing_row = scratch.grazing_row.data();
+  float* const grazing_row = scratch.grazing_row.data();
+
+  scratch.artefact_row.resize(cols);
+  std::uint8_t* const artefact_row = scratch.artefact_row.data();
+  const Validity validity{left_band, static_cast<float>(band_fb), static_cast<float>(min_range),
+                          static_cast<float>(max_range), static_cast<float>(jump)};
 
   for (int r = 0; r < rows; ++r) {
     const float* z_row = true_depth.ptr<float>(r);
@@ -212,15 +271,19 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     const double yc = ys[r];
     const double yu = ys[std::max(r - 1, 0)], yd = ys[std::min(r + 1, rows - 1)];
     measure.Row(z_row, n_row, cols, measured_row);
-    if (inner_row) GrazingRow(z_up, z_row, z_down, xs, yu, yc, yd, cos_start_sq, cols, grazing_row);
+    // Border pixels have no normal: never grazing.
+    if (inner_row) {
+      GrazingRow(z_up, z_row, z_down, xs, yu, yc, yd, cos_start_sq, cols, grazing_row);
+      grazing_row[0] = grazing_row[cols - 1] = -1.0f;
+    } else {
+      std::fill(grazing_row, grazing_row + cols, -1.0f);
+    }
+    ValidRow(validity, z_row, measured_row, near_row, far_row, grazing_row, cols, o_row, f_row,
+             artefact_row);
+    // The few pixels with an artefact, in raster order (the order of the uniform draws).
     for (int c = 0; c < cols; ++c) {
-      const double z_true = z_row[c];
-      if (!(z_true > 0.0)) {
-        f_row[c] = std::uint8_t(DepthPixelFate::kNoReturn);
-        o_row[c] = 0.0f;
-        continue;
-      }
-      double z = z_true;
+      if (artefact_row[c] == 0) continue;
+      double z = z_row[c];
       DepthPixelFate outcome = DepthPixelFate::kValid;
       const double z_near = near_row[c], z_far = far_row[c];
       if (z_far - z_near > jump * z_near) {
@@ -232,33 +295,30 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
           outcome = DepthPixelFate::kFlyingPixel;
           z = z_near + (u - p_drop) / p_fly * (z_far - z_near);
         }
-      } else if (inner_row && c > 0 && c + 1 < cols && grazing_row[c] > 0.0 &&
-                 z_row[c - 1] > 0.0f && z_row[c + 1] > 0.0f && z_up[c] > 0.0f &&
+      } else if (z_row[c - 1] > 0.0f && z_row[c + 1] > 0.0f && z_up[c] > 0.0f &&
                  z_down[c] > 0.0f) {
-        // 2. Grazing angle (the row was tested by GrazingRow; this pixel is beyond the start):
-        // a hole when u < 1 - cos(angle) / cos(start), i.e. |n . ray| < (1 - u) cos(start)
-        // |n| |ray|, compared as squares.
+        // 2. Grazing angle (GrazingRow put this pixel beyond the start; border pixels never
+        // are): a hole when u < 1 - cos(angle) / cos(start), i.e. |n . ray| < (1 - u)
+        // cos(start) |n| |ray|, compared as squares.
         const NormalAndRay nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
         const double keep = 1.0 - uniform();
         if (nr.dot * nr.dot < keep * keep * cos_start_sq * nr.norms_sq) {
           outcome = DepthPixelFate::kGrazingHole;
         }
       }
-      // 3. and 5. Noise and quantisation: done for the row above, again for a flying pixel.
+      if (outcome == DepthPixelFate::kValid) continue;  // ValidRow's result stands
+      // 3. and 5. Noise and quantisation: ValidRow's, again for a flying pixel.
       const double z_measured =
           outcome == DepthPixelFate::kFlyingPixel ? measure(z, n_row[c]) : measured_row[c];
       // 4. Validity.
-      if (left_band && (c + 0.5) * z_true < band_fb) {  // c < fx B / z - 1/2
+      if (f_row[c] == std::uint8_t(DepthPixelFate::kLeftBand)) {  // ValidRow's band test
         outcome = DepthPixelFate::kLeftBand;
-      } else if (outcome == DepthPixelFate::kValid || outcome == DepthPixelFate::kFlyingPixel) {
-        if (!(z_measured >= min_range && z_measured <= max_range)) {
-          outcome = DepthPixelFate::kOutOfRange;
-        }
+      } else if (outcome == DepthPixelFate::kFlyingPixel &&
+                 !(z_measured >= min_range && z_measured <= max_range)) {
+        outcome = DepthPixelFate::kOutOfRange;
       }
       f_row[c] = std::uint8_t(outcome);
-      const bool valid =
-          outcome == DepthPixelFate::kValid || outcome == DepthPixelFate::kFlyingPixel;
-      o_row[c] = valid ? static_cast<float>(z_measured) : 0.0f;
+      o_row[c] = outcome == DepthPixelFate::kFlyingPixel ? static_cast<float>(z_measured) : 0.0f;
     }
   }
 }
