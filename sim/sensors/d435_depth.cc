@@ -102,6 +102,7 @@ namespace {
 struct Scratch {
   cv::Mat white, smooth, near_depth, far_depth, no_return_as_far;
   std::vector<double> xs, ys;
+  std::vector<float> xs_f;
   std::vector<float> measured_row;
   std::vector<float> grazing_row;
   std::vector<std::uint8_t> artefact_row;
@@ -110,32 +111,37 @@ struct Scratch {
 /// For pixel c of a row: the dot product of the surface normal with the pixel's ray, and the
 /// product of their squared norms. The normal is the cross product of the chords between the
 /// back-projected left/right and up/down neighbours.
+template <class T>
 struct NormalAndRay {
-  double dot = 0.0;
-  double norms_sq = 0.0;
+  T dot = 0;
+  T norms_sq = 0;
 };
-inline NormalAndRay SurfaceNormalAndRay(const float* z_up, const float* z_row, const float* z_down,
-                                        const double* xs, double yu, double yc, double yd, int c) {
-  const double zl = z_row[c - 1], zr = z_row[c + 1], zu = z_up[c], zd = z_down[c];
-  const double xl = xs[c - 1], xr = xs[c + 1], xc = xs[c];
-  const double au_x = xr * zr - xl * zl, au_y = yc * (zr - zl), au_z = zr - zl;
-  const double av_x = xc * (zd - zu), av_y = yd * zd - yu * zu, av_z = zd - zu;
-  const double n_x = au_y * av_z - au_z * av_y;
-  const double n_y = au_z * av_x - au_x * av_z;
-  const double n_z = au_x * av_y - au_y * av_x;
+template <class T>
+inline NormalAndRay<T> SurfaceNormalAndRay(const float* z_up, const float* z_row,
+                                           const float* z_down, const T* xs, T yu, T yc, T yd,
+                                           int c) {
+  const T zl = z_row[c - 1], zr = z_row[c + 1], zu = z_up[c], zd = z_down[c];
+  const T xl = xs[c - 1], xr = xs[c + 1], xc = xs[c];
+  const T au_x = xr * zr - xl * zl, au_y = yc * (zr - zl), au_z = zr - zl;
+  const T av_x = xc * (zd - zu), av_y = yd * zd - yu * zu, av_z = zd - zu;
+  const T n_x = au_y * av_z - au_z * av_y;
+  const T n_y = au_z * av_x - au_x * av_z;
+  const T n_z = au_x * av_y - au_y * av_x;
   return {n_x * xc + n_y * yc + n_z,
-          (n_x * n_x + n_y * n_y + n_z * n_z) * (xc * xc + yc * yc + 1.0)};
+          (n_x * n_x + n_y * n_y + n_z * n_z) * (xc * xc + yc * yc + T(1))};
 }
 
 /// Step 2's test for the inner pixels 1 .. n-2 of one row, branch-free so that it vectorises:
 /// out[c] > 0 when the angle between normal and ray exceeds the start angle, compared as
-/// squares (cos^2 start |n|^2 |ray|^2 - (n . ray)^2) so that no square root is needed. Pixels
-/// with a neighbour that has no return get a meaningless value; the caller checks them.
-void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const double* xs,
-                double yu, double yc, double yd, double cos_start_sq, int n, float* out) {
+/// squares (cos^2 start |n|^2 |ray|^2 - (n . ray)^2) so that no square root is needed. In
+/// float, four pixels an instruction: its 1e-7 relative error moves the start angle by less
+/// than 1e-5 deg. Pixels with a neighbour that has no return get a meaningless value; the
+/// caller checks them.
+void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const float* xs,
+                float yu, float yc, float yd, float cos_start_sq, int n, float* out) {
   for (int c = 1; c + 1 < n; ++c) {
-    const NormalAndRay nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
-    out[c] = static_cast<float>(cos_start_sq * nr.norms_sq - nr.dot * nr.dot);
+    const NormalAndRay<float> nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
+    out[c] = cos_start_sq * nr.norms_sq - nr.dot * nr.dot;
   }
 }
 
@@ -226,6 +232,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   double* const xs = scratch.xs.data();  // normalised image coordinates of columns and rows
   double* const ys = scratch.ys.data();
   for (int c = 0; c < cols; ++c) xs[c] = (c - k.cx) / k.fx;
+  scratch.xs_f.assign(xs, xs + cols);
   for (int r = 0; r < rows; ++r) ys[r] = (r - k.cy) / k.fy;
 
   // Configuration in locals: the compiler cannot keep members in registers across the byte
@@ -273,7 +280,9 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     measure.Row(z_row, n_row, cols, measured_row);
     // Border pixels have no normal: never grazing.
     if (inner_row) {
-      GrazingRow(z_up, z_row, z_down, xs, yu, yc, yd, cos_start_sq, cols, grazing_row);
+      GrazingRow(z_up, z_row, z_down, scratch.xs_f.data(), static_cast<float>(yu),
+                 static_cast<float>(yc), static_cast<float>(yd),
+                 static_cast<float>(cos_start_sq), cols, grazing_row);
       grazing_row[0] = grazing_row[cols - 1] = -1.0f;
     } else {
       std::fill(grazing_row, grazing_row + cols, -1.0f);
@@ -300,7 +309,8 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
         // 2. Grazing angle (GrazingRow put this pixel beyond the start; border pixels never
         // are): a hole when u < 1 - cos(angle) / cos(start), i.e. |n . ray| < (1 - u)
         // cos(start) |n| |ray|, compared as squares.
-        const NormalAndRay nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
+        const NormalAndRay<double> nr =
+            SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
         const double keep = 1.0 - uniform();
         if (nr.dot * nr.dot < keep * keep * cos_start_sq * nr.norms_sq) {
           outcome = DepthPixelFate::kGrazingHole;
