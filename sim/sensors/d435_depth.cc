@@ -100,7 +100,7 @@ namespace {
 /// Buffers reused from frame to frame (one set per thread): fresh multi-megabyte allocations
 /// cost a page fault per 4 KiB, more than the model itself.
 struct Scratch {
-  cv::Mat white, smooth, near_depth, far_depth, no_return_as_far;
+  cv::Mat white, smooth, near_depth, far_depth, no_return_as_far, fate;
   std::vector<double> xs, ys;
   std::vector<float> xs_f;
   std::vector<float> measured_row;
@@ -224,8 +224,9 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   cv::erode(scratch.no_return_as_far, near_depth, cv::Mat());
 
   out.create(true_depth.size(), CV_32FC1);  // every pixel is written below
-  cv::Mat local_fate;
-  cv::Mat& fate = fate_out != nullptr ? *fate_out : local_fate;
+  // The fates are needed whether or not the caller wants them: without a caller's buffer, a
+  // scratch one (a fresh 300 kB image a frame costs page faults).
+  cv::Mat& fate = fate_out != nullptr ? *fate_out : scratch.fate;
   fate.create(true_depth.size(), CV_8UC1);
   scratch.xs.resize(cols);
   scratch.ys.resize(rows);
