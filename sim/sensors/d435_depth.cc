@@ -145,6 +145,18 @@ void GrazingRow(const float* z_up, const float* z_row, const float* z_down, cons
   }
 }
 
+/// The first index >= c below n whose flag is set, else n. Skips eight clear flags at a time:
+/// most pixels have no artefact, and a branch per pixel would cost more than the pass above.
+inline int NextFlagged(const std::uint8_t* flags, int c, int n) {
+  for (; c + 8 <= n; c += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, flags + c, sizeof word);
+    if (word != 0) break;
+  }
+  while (c < n && flags[c] == 0) ++c;
+  return c;
+}
+
 /// What decides the fate of a pixel without artefacts (steps 3 to 5), as floats.
 struct Validity {
   bool left_band;
@@ -291,8 +303,8 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     ValidRow(validity, z_row, measured_row, near_row, far_row, grazing_row, cols, o_row, f_row,
              artefact_row);
     // The few pixels with an artefact, in raster order (the order of the uniform draws).
-    for (int c = 0; c < cols; ++c) {
-      if (artefact_row[c] == 0) continue;
+    for (int c = NextFlagged(artefact_row, 0, cols); c < cols;
+         c = NextFlagged(artefact_row, c + 1, cols)) {
       double z = z_row[c];
       DepthPixelFate outcome = DepthPixelFate::kValid;
       const double z_near = near_row[c], z_far = far_row[c];
