@@ -12,6 +12,10 @@ add_library(dve_features
 target_include_directories(dve_features PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_features PUBLIC dve_core opencv_core opencv_features2d
                       PRIVATE opencv_imgproc)
+# Neither flag changes a computed value (no reassociation, no contraction); they only drop the
+# FP-trap and errno bookkeeping that keeps GCC from vectorising the per-pixel depth score loop
+# and the descriptor's sqrt (`dve bench features`).
+target_compile_options(dve_features PRIVATE -fno-trapping-math -fno-math-errno)
 
 # Writes the stored sampling pattern (brand_pattern_table.inc is its output; see brand_pattern.h).
 add_executable(dve_generate_brand_pattern generate_brand_pattern.cc)

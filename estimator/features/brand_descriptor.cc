@@ -1,6 +1,8 @@
 #include "estimator/features/brand_descriptor.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -22,8 +24,11 @@ void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
   gray_ = gray;
   depth_ = depth;
   intrinsics_ = intrinsics;
-  inv_fx_ = 1.0 / intrinsics.fx;
-  inv_fy_ = 1.0 / intrinsics.fy;
+  const double inv_fx = 1.0 / intrinsics.fx, inv_fy = 1.0 / intrinsics.fy;
+  ray_x_.resize(gray.cols);
+  ray_y_.resize(gray.rows);
+  for (int u = 0; u < gray.cols; ++u) ray_x_[u] = (u - intrinsics.cx) * inv_fx;
+  for (int v = 0; v < gray.rows; ++v) ray_y_[v] = (v - intrinsics.cy) * inv_fy;
   if (patch_test_) cv::integral(gray, integral_, CV_32S);
 
   const int h = config_.depth_smoothing_half_size_px;
@@ -41,7 +46,8 @@ void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
   smooth_depth_.setTo(0.0f, invalid_near_);
 }
 
-double BrandExtractor::PatchIntensity(int u, int v) const {
+// inline: both run for each of the 512 samples of a keypoint, from Describe only.
+inline double BrandExtractor::PatchIntensity(int u, int v) const {
   if (!patch_test_) return gray_.at<std::uint8_t>(v, u);
   const int h = config_.patch_half_size_px;
   const int u0 = std::max(u - h, 0), u1 = std::min(u + h + 1, gray_.cols);
@@ -52,7 +58,7 @@ double BrandExtractor::PatchIntensity(int u, int v) const {
   return std::max(0.0, mean - config_.dark_noise_intensity);
 }
 
-bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,
+inline bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,
                                     Eigen::Vector3d& normal) const {
   const int k = config_.normal_step_px;
   if (u - k < 0 || v - k < 0 || u + k >= smooth_depth_.cols || v + k >= smooth_depth_.rows) {
@@ -64,17 +70,21 @@ bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,
   if (!(z > 0.0 && zl > 0.0 && zr > 0.0 && zu > 0.0 && zd > 0.0)) return false;
   // Back-projection x = (u - cx) z / fx, y = (v - cy) z / fy, written out: this runs 512 times
   // per keypoint.
-  const double xu = (u - intrinsics_.cx) * inv_fx_, yv = (v - intrinsics_.cy) * inv_fy_;
-  const double xl = (u - k - intrinsics_.cx) * inv_fx_, xr = (u + k - intrinsics_.cx) * inv_fx_;
-  const double yu = (v - k - intrinsics_.cy) * inv_fy_, yd = (v + k - intrinsics_.cy) * inv_fy_;
-  point = Eigen::Vector3d(xu * z, yv * z, z);
+  const double xu = ray_x_[u], yv = ray_y_[v];
+  const double xl = ray_x_[u - k], xr = ray_x_[u + k];
+  const double yu = ray_y_[v - k], yd = ray_y_[v + k];
+  // Locals until the end: writing `normal` through the reference and reading it back stalls
+  // store forwarding.
+  const Eigen::Vector3d p(xu * z, yv * z, z);
   const Eigen::Vector3d along_u(xr * zr - xl * zl, yv * (zr - zl), zr - zl);
   const Eigen::Vector3d along_v(xu * (zd - zu), yd * zd - yu * zu, zd - zu);
-  normal = along_u.cross(along_v);
-  const double norm_sq = normal.squaredNorm();
+  Eigen::Vector3d n = along_u.cross(along_v);
+  const double norm_sq = n.squaredNorm();
   if (!(norm_sq > 0.0)) return false;
-  normal /= std::sqrt(norm_sq);
-  if (normal.dot(point) > 0.0) normal = -normal;  // toward the camera
+  n /= std::sqrt(norm_sq);
+  if (n.dot(p) > 0.0) n = -n;  // toward the camera
+  point = p;
+  normal = n;
   return true;
 }
 
@@ -119,6 +129,28 @@ double BrandExtractor::Orientation(int u, int v, double scale, double keypoint_d
   return (x == 0.0 && y == 0.0) ? 0.0 : std::atan2(y, x);
 }
 
+void BrandExtractor::PairTests(const Sample* samples, BrandResult& out) const {
+  // Each comparison is a coin flip to the branch predictor, so the bits are packed into words
+  // without branches (& rather than &&: every operand is defined, missing normals are zero).
+  constexpr int kWordBits = 64;
+  std::array<std::uint64_t, kBrandPairCount / kWordBits> visual{}, depth{};
+  for (int i = 0; i < kBrandPairCount; ++i) {
+    const Sample& a = samples[2 * i];
+    const Sample& b = samples[2 * i + 1];
+    const bool visual_bit = a.intensity < b.intensity;
+    const bool depth_bit = a.has_normal & b.has_normal &
+                           (a.normal.dot(b.normal) <= cos_normal_angle_) &
+                           ((a.point - b.point).dot(a.normal - b.normal) < 0.0);
+    visual[i / kWordBits] |= std::uint64_t{visual_bit} << (i % kWordBits);
+    depth[i / kWordBits] |= std::uint64_t{depth_bit} << (i % kWordBits);
+  }
+  for (int w = kBrandPairCount / kWordBits - 1; w >= 0; --w) {
+    out.visual_bits = (out.visual_bits << kWordBits) | Descriptor256(visual[w]);
+    out.depth_bits = (out.depth_bits << kWordBits) | Descriptor256(depth[w]);
+  }
+  out.descriptor = out.visual_bits | out.depth_bits;
+}
+
 BrandResult BrandExtractor::Describe(const Eigen::Vector2d& uv_px) const {
   DVE_DEMAND(!gray_.empty());
   const int cols = gray_.cols, rows = gray_.rows;
@@ -133,23 +165,22 @@ BrandResult BrandExtractor::Describe(const Eigen::Vector2d& uv_px) const {
   const double c = std::cos(out.angle_rad) * out.scale, s = std::sin(out.angle_rad) * out.scale;
   // Round to nearest (BRAND truncated, research notes 1.3); floor(x + 0.5) inlines, lround
   // is a library call.
-  const auto sample = [&](int x, int y, int& su, int& sv) {
-    su = std::clamp(u + static_cast<int>(std::floor(c * x - s * y + 0.5)), 0, cols - 1);
-    sv = std::clamp(v + static_cast<int>(std::floor(s * x + c * y + 0.5)), 0, rows - 1);
+  const auto sample = [&](int x, int y, Sample& out_sample) {
+    const int su = std::clamp(u + static_cast<int>(std::floor(c * x - s * y + 0.5)), 0, cols - 1);
+    const int sv = std::clamp(v + static_cast<int>(std::floor(s * x + c * y + 0.5)), 0, rows - 1);
+    out_sample.intensity = PatchIntensity(su, sv);
+    out_sample.has_normal = PointAndNormal(su, sv, out_sample.point, out_sample.normal);
+    if (!out_sample.has_normal) out_sample.point = out_sample.normal = Eigen::Vector3d::Zero();
   };
+  // All 512 sample points first, then the 256 tests: no unpredictable branch between the
+  // (long, independent) normal computations, so the processor overlaps them.
+  std::array<Sample, 2 * kBrandPairCount> samples;
   for (int i = 0; i < kBrandPairCount; ++i) {
     const BrandPair& pair = pattern_[i];
-    int u1, v1, u2, v2;
-    sample(pair.x1, pair.y1, u1, v1);
-    sample(pair.x2, pair.y2, u2, v2);
-    if (PatchIntensity(u1, v1) < PatchIntensity(u2, v2)) out.visual_bits.set(i);
-    Eigen::Vector3d p1, n1, p2, n2;
-    if (PointAndNormal(u1, v1, p1, n1) && PointAndNormal(u2, v2, p2, n2) &&
-        n1.dot(n2) <= cos_normal_angle_ && (p1 - p2).dot(n1 - n2) < 0.0) {
-      out.depth_bits.set(i);
-    }
+    sample(pair.x1, pair.y1, samples[2 * i]);
+    sample(pair.x2, pair.y2, samples[2 * i + 1]);
   }
-  out.descriptor = out.visual_bits | out.depth_bits;
+  PairTests(samples.data(), out);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "estimator/core/measurements.h"
 #include "estimator/features/brand_pattern.h"
@@ -56,9 +57,20 @@ class BrandExtractor {
   BrandResult Describe(const Eigen::Vector2d& uv_px) const;
 
  private:
+  /// What the two tests need of one sample point. Left uninitialised: Describe writes every
+  /// field of its 512 samples (zeros where there is no normal).
+  struct Sample {
+    double intensity;        ///< eq. 4 patch mean minus I_DN (or the pixel, eq. 3) [DN]
+    bool has_normal;
+    Eigen::Vector3d point;   ///< back-projected point in C [m]
+    Eigen::Vector3d normal;  ///< unit normal toward the camera
+  };
+
   double PatchIntensity(int u, int v) const;
   bool PointAndNormal(int u, int v, Eigen::Vector3d& point, Eigen::Vector3d& normal) const;
   double Orientation(int u, int v, double scale, double keypoint_depth_m) const;
+  /// Both strings from the per-point samples (pair i uses samples 2i and 2i + 1).
+  void PairTests(const Sample* samples, BrandResult& out) const;
 
   BrandConfig config_;
   BrandPattern pattern_;
@@ -70,7 +82,9 @@ class BrandExtractor {
   cv::Mat smooth_depth_;    ///< box-smoothed depth [m], 0 where the box saw an invalid pixel
   cv::Mat invalid_, invalid_near_;  ///< scratch masks, kept to reuse their memory
   CameraIntrinsics intrinsics_;
-  double inv_fx_ = 0.0, inv_fy_ = 0.0;  ///< 1 / focal lengths [1/px]
+  /// Normalised ray coordinates (u - cx) / fx of each column and (v - cy) / fy of each row,
+  /// tabulated once per frame: the normals need them at 5 pixels of each of 512 samples.
+  std::vector<double> ray_x_, ray_y_;
 };
 
 }  // namespace dve

@@ -64,8 +64,8 @@ void ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& config, De
   // e(z) = k z^2 with k = subpixel / (focal * baseline).
   const float k = static_cast<float>(config.DepthError(1.0));
 
-  // Eq. 1 row by row, branch-free so that the compiler vectorises it; an invalid pixel among
-  // those used zeroes the result.
+  // Eq. 1 row by row, branch-free (& rather than &&) so that the compiler vectorises it; an
+  // invalid pixel among those used zeroes the result.
   for (int v = 1; v < rows - 1; ++v) {
     const float* up = depth.ptr<float>(v - 1);
     const float* mid = depth.ptr<float>(v);
@@ -75,24 +75,24 @@ void ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& config, De
     if (config.laplacian_neighbours == 4) {
       for (int u = 1; u < cols - 1; ++u) {
         const float z = mid[u], zl = mid[u - 1], zr = mid[u + 1], zu = up[u], zd = down[u];
-        const bool valid = z > 0.0f && zl > 0.0f && zr > 0.0f && zu > 0.0f && zd > 0.0f;
+        const bool valid = (z > 0.0f) & (zl > 0.0f) & (zr > 0.0f) & (zu > 0.0f) & (zd > 0.0f);
         const float laplacian = zl + zr + zu + zd - n * z;
         const float score = laplacian - k * (zl * zl + zr * zr + zu * zu + zd * zd);
         lap_row[u] = valid ? laplacian : 0.0f;
-        clip_row[u] = valid && score > 0.0f ? score : 0.0f;
+        clip_row[u] = valid & (score > 0.0f) ? score : 0.0f;
       }
     } else {
       for (int u = 1; u < cols - 1; ++u) {
         const float z = mid[u];
         const float a = up[u - 1], b = up[u], c = up[u + 1], d = mid[u - 1], e = mid[u + 1],
                     f = down[u - 1], g = down[u], h = down[u + 1];
-        const bool valid = z > 0.0f && a > 0.0f && b > 0.0f && c > 0.0f && d > 0.0f &&
-                           e > 0.0f && f > 0.0f && g > 0.0f && h > 0.0f;
+        const bool valid = (z > 0.0f) & (a > 0.0f) & (b > 0.0f) & (c > 0.0f) & (d > 0.0f) &
+                           (e > 0.0f) & (f > 0.0f) & (g > 0.0f) & (h > 0.0f);
         const float laplacian = a + b + c + d + e + f + g + h - n * z;
         const float score = laplacian - k * (a * a + b * b + c * c + d * d + e * e + f * f +
                                               g * g + h * h);
         lap_row[u] = valid ? laplacian : 0.0f;
-        clip_row[u] = valid && score > 0.0f ? score : 0.0f;
+        clip_row[u] = valid & (score > 0.0f) ? score : 0.0f;
       }
     }
   }
