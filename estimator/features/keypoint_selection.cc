@@ -20,7 +20,10 @@ class SpacedSelector {
     const double cell = std::max(spacing, 1.0);
     const int grid_cols = static_cast<int>(cols_ / cell) + 1;
     const int grid_rows = static_cast<int>(rows_ / cell) + 1;
-    std::vector<std::vector<int>> grid(static_cast<std::size_t>(grid_cols) * grid_rows);
+    // Chosen points per cell as singly linked lists (head per cell, next per point): one flat
+    // allocation per call instead of a vector per cell; the bisection calls this ~10 times.
+    std::vector<int> head(static_cast<std::size_t>(grid_cols) * grid_rows, -1);
+    std::vector<int> next(sorted_.size(), -1);
     const double spacing_sq = spacing * spacing;
     std::vector<int> chosen;
     for (int i = 0; i < static_cast<int>(sorted_.size()) &&
@@ -33,7 +36,7 @@ class SpacedSelector {
         for (int du = -1; du <= 1 && free; ++du) {
           const int nu = gu + du, nv = gv + dv;
           if (nu < 0 || nv < 0 || nu >= grid_cols || nv >= grid_rows) continue;
-          for (const int j : grid[static_cast<std::size_t>(nv) * grid_cols + nu]) {
+          for (int j = head[static_cast<std::size_t>(nv) * grid_cols + nu]; j >= 0; j = next[j]) {
             const double eu = sorted_[j].u - c.u, ev = sorted_[j].v - c.v;
             if (eu * eu + ev * ev < spacing_sq) {
               free = false;
@@ -43,7 +46,9 @@ class SpacedSelector {
         }
       }
       if (!free) continue;
-      grid[static_cast<std::size_t>(gv) * grid_cols + gu].push_back(i);
+      int& cell_head = head[static_cast<std::size_t>(gv) * grid_cols + gu];
+      next[i] = cell_head;
+      cell_head = i;
       chosen.push_back(i);
     }
     return chosen;
