@@ -85,17 +85,8 @@ const Estimator* ClosedLoop::estimator() const {
 std::unique_ptr<ClosedLoop> ClosedLoop::TruthFedFlight(const Scenario& scenario,
                                                        RunRecorder* recorder) {
   std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "truth_fed_flight", recorder));
-  const WorldConfig& world = scenario.world;
-  loop->plant_.Reset(world.start_p_WB,
-                     so3::FromRollPitchYaw(0.0, 0.0, world.start_yaw_deg * kDegToRad));
-  loop->reference_.emplace(MakeFlightReference(scenario.reference, world.start_p_WB));
+  loop->StartFlight();
   loop->feedback_ = std::make_unique<TruthFeedback>(loop->plant_);
-  loop->position_controller_ = std::make_unique<PositionController>(
-      scenario.control.mpc, ToSeconds(scenario.rates.control_period_ns()));
-  loop->attitude_controller_ = std::make_unique<AttitudeController>(
-      scenario.control.attitude, VehicleGeometry(loop->plant_));
-  loop->rotor_thrusts_N_ = loop->plant_.rotors().thrust_N();
-  loop->last_position_ = loop->plant_.Truth().p_WB;
   loop->ControlAndRecord();  // the first command exists before the first tick
   loop->held_command_ = loop->pending_command_;
   return loop;
@@ -104,22 +95,25 @@ std::unique_ptr<ClosedLoop> ClosedLoop::TruthFedFlight(const Scenario& scenario,
 std::unique_ptr<ClosedLoop> ClosedLoop::EstimatorFedFlight(const Scenario& scenario,
                                                             RunRecorder* recorder) {
   std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "estimator_fed_flight", recorder));
-  const WorldConfig& world = scenario.world;
-  loop->plant_.Reset(world.start_p_WB,
-                     so3::FromRollPitchYaw(0.0, 0.0, world.start_yaw_deg * kDegToRad));
+  loop->StartFlight();
   loop->AttachEstimator();
-  loop->reference_.emplace(MakeFlightReference(scenario.reference, world.start_p_WB));
-  loop->position_controller_ = std::make_unique<PositionController>(
-      scenario.control.mpc, ToSeconds(scenario.rates.control_period_ns()));
-  loop->attitude_controller_ = std::make_unique<AttitudeController>(
-      scenario.control.attitude, VehicleGeometry(loop->plant_));
-  loop->rotor_thrusts_N_ = loop->plant_.rotors().thrust_N();
-  loop->last_position_ = loop->plant_.Truth().p_WB;
   loop->SenseAndEstimate();  // the IMU sample and the frame of t = 0
   loop->ControlAndRecord();
   loop->held_command_ = loop->pending_command_;
   loop->timing_ = LoopTiming{};  // Run() is timed; the start (and its first render) is not
   return loop;
+}
+
+void ClosedLoop::StartFlight() {
+  const WorldConfig& world = scenario_.world;
+  plant_.Reset(world.start_p_WB, so3::FromRollPitchYaw(0.0, 0.0, world.start_yaw_deg * kDegToRad));
+  reference_.emplace(MakeFlightReference(scenario_.reference, world.start_p_WB));
+  position_controller_ = std::make_unique<PositionController>(
+      scenario_.control.mpc, ToSeconds(scenario_.rates.control_period_ns()));
+  attitude_controller_ =
+      std::make_unique<AttitudeController>(scenario_.control.attitude, VehicleGeometry(plant_));
+  rotor_thrusts_N_ = plant_.rotors().thrust_N();
+  last_position_ = plant_.Truth().p_WB;
 }
 
 void ClosedLoop::AttachEstimator() {

@@ -122,6 +122,9 @@ class ClosedLoop {
   ClosedLoop(const Scenario& scenario, std::string variant, RunRecorder* recorder);
   void ControlAndRecord();  // stages 3 and 4 at the present tick
   void SenseAndEstimate();  // stage 2 at the present tick
+  /// Puts the vehicle at the world's start pose at rest and builds the flight reference and
+  /// the position and attitude controllers (shared by the flight variants).
+  void StartFlight();
   void AttachEstimator();
   std::string SensorWiring() const;   // onboard sensors and the estimator, started from the truth
 

@@ -1,7 +1,8 @@
 #include "sim/loop/onboard_sensors.h"
 
 #include <chrono>
-#include <opencv2/imgproc.hpp>
+
+#include "sim/render/depth_image.h"
 
 namespace dve {
 namespace {
@@ -10,12 +11,6 @@ constexpr double kDegToRad = M_PI / 180.0;
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double MeanGrey(const cv::Mat& bgr) {
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  return cv::mean(grey)[0];
 }
 
 }  // namespace

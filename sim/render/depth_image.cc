@@ -29,4 +29,10 @@ cv::Mat DepthPreview(const cv::Mat& depth_m, double max_depth_m) {
   return preview;
 }
 
+double MeanGrey(const cv::Mat& bgr) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return cv::mean(grey)[0];
+}
+
 }  // namespace dve

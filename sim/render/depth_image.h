@@ -2,7 +2,7 @@
 
 #include <opencv2/core/mat.hpp>
 
-/// Depth images for files and people.
+/// Rendered images for files and people.
 namespace dve {
 
 /// Metric depth (CV_32FC1 [m], 0 = invalid) as CV_16UC1 millimetres, rounded; 0 stays 0 and
@@ -13,5 +13,8 @@ cv::Mat DepthToMillimetres(const cv::Mat& depth_m);
 /// A colour-mapped view of depth (CV_8UC3 BGR): near is blue, far is red (OpenCV's TURBO map
 /// over [0, max_depth_m]); invalid pixels are black.
 cv::Mat DepthPreview(const cv::Mat& depth_m, double max_depth_m);
+
+/// Mean grey level of a BGR image (OpenCV's luma weights), 0 to 255.
+double MeanGrey(const cv::Mat& bgr);
 
 }  // namespace dve

@@ -21,6 +21,7 @@
 #include "sim/render/renderer.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/dve/commands.h"
+#include "tools/dve/png_file.h"
 
 namespace dve::cli {
 namespace {
@@ -60,16 +61,6 @@ std::string Numbered(const std::string& stem, int index) {
   char name[64];
   std::snprintf(name, sizeof name, "%s_%06d.png", stem.c_str(), index);
   return name;
-}
-
-void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) throw std::runtime_error("cannot write " + path.string());
-}
-
-double MeanGrey(const cv::Mat& bgr) {
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  return cv::mean(grey)[0];
 }
 
 nlohmann::json PoseJson(const Eigen::Isometry3d& X) {

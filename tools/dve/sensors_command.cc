@@ -18,22 +18,13 @@
 #include "sim/sensors/d435_depth.h"
 #include "sim/sensors/low_light_camera.h"
 #include "tools/dve/commands.h"
+#include "tools/dve/png_file.h"
 #include "tools/dve/sensor_scene.h"
 
 namespace dve::cli {
 namespace {
 
 constexpr double kPreviewMaxDepthM = 8.0;  // the dark room's diagonal is 9 m
-
-void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
-  if (!cv::imwrite(path.string(), image)) throw std::runtime_error("cannot write " + path.string());
-}
-
-double MeanGrey(const cv::Mat& bgr) {
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  return cv::mean(grey)[0];
-}
 
 struct FateStyle {
   DepthPixelFate fate;
