@@ -161,11 +161,13 @@ EstimatorUpdateReport Estimator::AddRgbd(const RgbdFrame& frame) {
   if (!front_end_) {
     throw std::logic_error("Estimator::AddRgbd: no front end was given; use AddFeatures");
   }
-  return AddFeatures(frame.t, front_end_->Detect(frame), frame.intrinsics);
+  const FeatureList features = front_end_->Detect(frame);
+  return AddFeatures(frame.t, features, frame.intrinsics, front_end_->Search());
 }
 
 EstimatorUpdateReport Estimator::AddFeatures(TimeNs t, const FeatureList& features,
-                                             const CameraIntrinsics& intrinsics) {
+                                             const CameraIntrinsics& intrinsics,
+                                             FeatureSearch* search) {
   EstimatorUpdateReport report;
   if (ekf_.initialized()) {
     if (t < t_) {
@@ -179,7 +181,7 @@ EstimatorUpdateReport Estimator::AddFeatures(TimeNs t, const FeatureList& featur
       t_ = t;  // no IMU yet: nothing to predict with, the state is held
     }
   }
-  report.frame = ekf_.Update(t, features, intrinsics);
+  report.frame = ekf_.Update(t, features, intrinsics, search);
   report.status = status();
   return report;
 }

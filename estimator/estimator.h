@@ -43,8 +43,11 @@ class Estimator {
 
   /// The features of one frame at time t. The filter is first brought to t with the latest
   /// IMU sample held. Throws std::invalid_argument for a frame older than the filter.
+  /// Tracked features are matched by `search` (guided matching in the frame the features came
+  /// from) when given, else among `features`.
   EstimatorUpdateReport AddFeatures(TimeNs t, const FeatureList& features,
-                                    const CameraIntrinsics& intrinsics);
+                                    const CameraIntrinsics& intrinsics,
+                                    FeatureSearch* search = nullptr);
 
   /// X_WB, v_WB_W, biases and the 15x15 covariance (estimate.h order) at the filter's time.
   StateEstimate Estimate() const;

@@ -16,6 +16,8 @@ class FeatureFrontEnd : public FrontEnd {
     return extractor_.Extract(frame, &last_report_);
   }
 
+  FeatureSearch* Search() override { return &extractor_; }
+
   /// What the last Detect found (candidates, spacing, counts by modality; no score maps).
   const FrontEndReport& last_report() const { return last_report_; }
 

@@ -2,6 +2,7 @@
 
 #include "estimator/core/measurements.h"
 #include "estimator/features/feature.h"
+#include "estimator/features/feature_search.h"
 
 namespace dve {
 
@@ -13,6 +14,9 @@ class FrontEnd {
   virtual ~FrontEnd() = default;
   /// Selected keypoints with descriptors, in the front end's order (pixels of C [px]).
   virtual FeatureList Detect(const RgbdFrame& frame) = 0;
+  /// Guided matching in the frame of the last Detect, or null when the front end cannot search
+  /// (then tracked features are matched among the detections).
+  virtual FeatureSearch* Search() { return nullptr; }
 };
 
 }  // namespace dve

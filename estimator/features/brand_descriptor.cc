@@ -15,6 +15,7 @@ BrandExtractor::BrandExtractor(const BrandConfig& config, const BrandPattern& pa
   config_.Validate();
   cos_normal_angle_ = std::cos(config_.normal_angle_deg * M_PI / 180.0);
   patch_test_ = config_.visual_test == "patch_mean_dark_noise";
+  visual_margin_ = patch_test_ ? config_.visual_margin_dn : 0.0;
 }
 
 void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
@@ -137,7 +138,7 @@ void BrandExtractor::PairTests(const Sample* samples, BrandResult& out) const {
   for (int i = 0; i < kBrandPairCount; ++i) {
     const Sample& a = samples[2 * i];
     const Sample& b = samples[2 * i + 1];
-    const bool visual_bit = a.intensity < b.intensity;
+    const bool visual_bit = a.intensity + visual_margin_ < b.intensity;
     const bool depth_bit = a.has_normal & b.has_normal &
                            (a.normal.dot(b.normal) <= cos_normal_angle_) &
                            ((a.point - b.point).dot(a.normal - b.normal) < 0.0);
@@ -152,6 +153,16 @@ void BrandExtractor::PairTests(const Sample* samples, BrandResult& out) const {
 }
 
 BrandResult BrandExtractor::Describe(const Eigen::Vector2d& uv_px) const {
+  return DescribeAt(uv_px, nullptr);
+}
+
+BrandResult BrandExtractor::DescribeOriented(const Eigen::Vector2d& uv_px,
+                                             double angle_rad) const {
+  return DescribeAt(uv_px, &angle_rad);
+}
+
+BrandResult BrandExtractor::DescribeAt(const Eigen::Vector2d& uv_px,
+                                       const double* angle_rad) const {
   DVE_DEMAND(!gray_.empty());
   const int cols = gray_.cols, rows = gray_.rows;
   const int u = std::clamp(static_cast<int>(std::lround(uv_px.x())), 0, cols - 1);
@@ -160,7 +171,8 @@ BrandResult BrandExtractor::Describe(const Eigen::Vector2d& uv_px) const {
   const float z = depth_.at<float>(v, u);
   out.depth_m = z > 0.0f ? z : 0.0;
   out.scale = config_.PatternScale(out.depth_m);
-  out.angle_rad = Orientation(u, v, out.scale, out.depth_m);
+  out.angle_rad =
+      angle_rad != nullptr ? *angle_rad : Orientation(u, v, out.scale, out.depth_m);
 
   const double c = std::cos(out.angle_rad) * out.scale, s = std::sin(out.angle_rad) * out.scale;
   // Round to nearest (BRAND truncated, research notes 1.3); floor(x + 0.5) inlines, lround

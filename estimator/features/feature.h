@@ -31,6 +31,7 @@ struct Feature {
   FeatureModality modality = FeatureModality::kVisual;
   double depth_m = 0.0;               ///< registered depth at the keypoint [m]; 0 = none
   Descriptor256 descriptor;           ///< modified BRAND descriptor
+  double angle_rad = 0.0;             ///< the descriptor's orientation, image axes [rad]
 };
 
 using FeatureList = std::vector<Feature>;

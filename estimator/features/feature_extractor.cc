@@ -1,6 +1,8 @@
 #include "estimator/features/feature_extractor.h"
 
 #include <opencv2/imgproc.hpp>
+#include <cstdio>
+#include <cstdlib>
 
 #include "estimator/core/assert.h"
 
@@ -55,6 +57,7 @@ FeatureList FeatureExtractor::Extract(const RgbdFrame& frame, FrontEndReport* re
     const BrandResult brand = brand_.Describe(f.uv_px);
     f.depth_m = brand.depth_m;
     f.descriptor = brand.descriptor;
+    f.angle_rad = brand.angle_rad;
     features.push_back(f);
   }
   if (report != nullptr) {
@@ -86,9 +89,79 @@ FeatureList FeatureExtractor::DescribeAt(const RgbdFrame& frame,
     const BrandResult brand = brand_.Describe(uv);
     f.depth_m = brand.depth_m;
     f.descriptor = brand.descriptor;
+    f.angle_rad = brand.angle_rad;
     features.push_back(f);
   }
   return features;
+}
+
+std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
+  DVE_DEMAND(!gray_.empty());
+  const MatchConfig& mc = config_.match;
+  // A descriptor with almost no bits set matches every flat, dark pixel equally well.
+  if (static_cast<int>(query.descriptor.count()) < mc.search_min_bits) return std::nullopt;
+  const int cols = gray_.cols, rows = gray_.rows;
+  using Candidate = SearchCandidate;
+  std::vector<Candidate>& candidates = search_candidates_;
+  candidates.clear();
+  const auto consider = [&](const Eigen::Vector2d& uv) {
+    if (uv.x() < 0 || uv.y() < 0 || uv.x() > cols - 1 || uv.y() > rows - 1) return;
+    if (!query.Contains(uv)) return;
+    BrandResult brand = brand_.DescribeOriented(uv, query.angle_rad);
+    const int distance = HammingDistance(query.descriptor, brand.descriptor);
+    candidates.push_back({uv, distance, std::move(brand)});
+  };
+  // Smallest distance; the pixel nearest the prediction breaks a tie.
+  const auto best_of = [&]() {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < candidates.size(); ++k) {
+      const Candidate& c = candidates[k];
+      const Candidate& b = candidates[best];
+      if (c.distance < b.distance ||
+          (c.distance == b.distance && (c.uv - query.center_px).squaredNorm() <
+                                           (b.uv - query.center_px).squaredNorm())) {
+        best = k;
+      }
+    }
+    return best;
+  };
+  // The window's bounding box: |y_k| <= sqrt(max_chi2 * S_kk) (or min_radius), clipped to max.
+  const Eigen::Matrix2d S = query.S_inv.inverse();
+  const int step = mc.search_grid_step_px;
+  const auto half_extent = [&](int k) {
+    const double extent = std::max(std::sqrt(query.max_chi2 * S(k, k)), query.min_radius_px);
+    return static_cast<int>(std::floor(std::min(extent, query.max_radius_px) / step)) * step;
+  };
+  const int hu = half_extent(0), hv = half_extent(1);
+  const Eigen::Vector2d centre = query.center_px.array().round();
+  for (int dv = -hv; dv <= hv; dv += step) {
+    for (int du = -hu; du <= hu; du += step) consider(centre + Eigen::Vector2d(du, dv));
+  }
+  if (candidates.empty()) return std::nullopt;
+  const std::size_t grid_count = candidates.size();
+  const Eigen::Vector2d coarse = candidates[best_of()].uv;
+  for (int dv = -step + 1; dv < step; ++dv) {
+    for (int du = -step + 1; du < step; ++du) {
+      if (du != 0 || dv != 0) consider(coarse + Eigen::Vector2d(du, dv));
+    }
+  }
+  const Candidate& best = candidates[best_of()];
+  if (best.distance > query.max_distance) return std::nullopt;
+  // Distinctiveness: the best grid point away from the match must be clearly worse.
+  const double exclusion2 = mc.search_exclusion_px * mc.search_exclusion_px;
+  int runner_up = 257;
+  for (std::size_t k = 0; k < grid_count; ++k) {
+    if ((candidates[k].uv - best.uv).squaredNorm() > exclusion2) {
+      runner_up = std::min(runner_up, candidates[k].distance);
+    }
+  }
+  if (runner_up <= 256 && !(best.distance < mc.search_ratio * runner_up)) return std::nullopt;
+  Feature match;
+  match.uv_px = best.uv;
+  match.depth_m = best.brand.depth_m;
+  match.descriptor = best.brand.descriptor;
+  match.angle_rad = best.brand.angle_rad;
+  return match;
 }
 
 }  // namespace dve

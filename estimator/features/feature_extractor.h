@@ -7,6 +7,7 @@
 #include "estimator/features/brand_descriptor.h"
 #include "estimator/features/depth_score.h"
 #include "estimator/features/feature.h"
+#include "estimator/features/feature_search.h"
 #include "estimator/features/features_config.h"
 #include "estimator/features/keypoint_selection.h"
 #include "estimator/features/visual_score.h"
@@ -27,7 +28,7 @@ struct FrontEndReport {
   cv::Mat combined_score;    ///< C_s
 };
 
-class FeatureExtractor {
+class FeatureExtractor : public FeatureSearch {
  public:
   explicit FeatureExtractor(const FeaturesConfig& config);
 
@@ -38,6 +39,15 @@ class FeatureExtractor {
   /// Describes given pixel positions of a frame (no detection): evaluation at known
   /// correspondences. Modality and score are left at their defaults.
   FeatureList DescribeAt(const RgbdFrame& frame, const std::vector<Eigen::Vector2d>& uv_px);
+
+  /// Guided matching in the frame of the last Extract or DescribeAt: the window's pixels on a
+  /// grid of match.search_grid_step_px, then the 1-px neighbours of the best, all described with
+  /// query.angle_rad. The smallest distance wins, the pixel nearest the window centre breaks a
+  /// tie. No match when the query has fewer than match.search_min_bits bits set, or when a grid
+  /// pixel farther than match.search_exclusion_px from the winner comes within
+  /// match.search_ratio of its distance (an ambiguous window). The match's modality is left at
+  /// its default (the caller knows the tracked one).
+  std::optional<Feature> Search(const SearchQuery& query) override;
 
   const FeaturesConfig& config() const { return config_; }
 
@@ -51,6 +61,13 @@ class FeatureExtractor {
   // Per-frame images, kept between frames to reuse their memory.
   cv::Mat visual_score_, combined_score_, no_score_;
   DepthScores depth_scores_;
+  /// One described pixel of a guided search; the vector is kept to reuse its memory.
+  struct SearchCandidate {
+    Eigen::Vector2d uv;
+    int distance;
+    BrandResult brand;
+  };
+  std::vector<SearchCandidate> search_candidates_;
 };
 
 /// 8-bit grey of a BGR or grey image.

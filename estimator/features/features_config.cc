@@ -40,6 +40,7 @@ void BrandConfig::Validate() const {
   RequireOneOf("visual_test", visual_test, {"patch_mean_dark_noise", "pixel"});
   RequireInRange("patch_half_size_px", patch_half_size_px, 0, 20);
   RequireInRange("dark_noise_intensity", dark_noise_intensity, 0.0, 255.0);
+  RequireInRange("visual_margin_dn", visual_margin_dn, 0.0, 255.0);
   RequireInRange("normal_angle_deg", normal_angle_deg, 0.0, 180.0);
   RequireInRange("depth_smoothing_half_size_px", depth_smoothing_half_size_px, 0, 20);
   RequireInRange("normal_step_px", normal_step_px, 1, 20);
@@ -61,6 +62,10 @@ double BrandConfig::PatternScale(double depth_m) const {
 void MatchConfig::Validate() const {
   RequireInRange("max_distance", max_distance, 0, 256);
   RequireInRange("ratio", ratio, 0.01, 1.0);
+  RequireInRange("search_grid_step_px", search_grid_step_px, 1, 8);
+  RequireInRange("search_ratio", search_ratio, 0.01, 1.0);
+  RequireAtLeast("search_exclusion_px", search_exclusion_px, 0.0);
+  RequireInRange("search_min_bits", search_min_bits, 0, 256);
 }
 
 void FeaturesConfig::Validate() const {

@@ -103,6 +103,10 @@ struct BrandConfig {
   std::string visual_test = "patch_mean_dark_noise";
   int patch_half_size_px = 4;         ///< 4 gives the paper's 9x9 patches
   double dark_noise_intensity = 3.0;  ///< I_DN [DN, 8 bit]; measure it on dark frames (README)
+  /// Margin of the visual test [DN]: bit set when mean1 + margin < mean2. 0 is eq. 4 as written;
+  /// a margin of a few noise sigmas of a patch mean keeps near-equal dim patches from flipping
+  /// bits with the camera's shot noise (an extension; not in the paper).
+  double visual_margin_dn = 0.0;
   double normal_angle_deg = 45.0;     ///< depth bit needs n1 . n2 <= cos(this)
   int depth_smoothing_half_size_px = 2;  ///< box smoothing of depth before normals [px]
   int normal_step_px = 3;             ///< normals from central differences over +-step [px]
@@ -124,6 +128,7 @@ struct BrandConfig {
     a.Field("visual_test", visual_test);
     a.Field("patch_half_size_px", patch_half_size_px);
     a.Field("dark_noise_intensity", dark_noise_intensity);
+    a.Field("visual_margin_dn", visual_margin_dn);
     a.Field("normal_angle_deg", normal_angle_deg);
     a.Field("depth_smoothing_half_size_px", depth_smoothing_half_size_px);
     a.Field("normal_step_px", normal_step_px);
@@ -148,12 +153,24 @@ struct MatchConfig {
   /// Lowe-style ratio: accept only if best < ratio * second best; 1 turns the test off.
   double ratio = 1.0;
   bool cross_check = true;  ///< keep only mutual nearest neighbours (as BRAND's own matcher)
+  /// Guided matching (feature_search.h) describes the window's pixels on a grid of this step,
+  /// then the 1-px neighbours of the best one [px]. 1 describes every pixel.
+  int search_grid_step_px = 2;
+  /// A guided match must beat every grid pixel farther than search_exclusion_px from it by this
+  /// ratio of distances (best < ratio * runner-up); 1 turns the test off.
+  double search_ratio = 0.8;
+  double search_exclusion_px = 3.0;
+  int search_min_bits = 16;  ///< a query descriptor needs this many bits set to be searched
 
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("max_distance", max_distance);
     a.Field("ratio", ratio);
     a.Field("cross_check", cross_check);
+    a.Field("search_grid_step_px", search_grid_step_px);
+    a.Field("search_ratio", search_ratio);
+    a.Field("search_exclusion_px", search_exclusion_px);
+    a.Field("search_min_bits", search_min_bits);
   }
   void Validate() const;
 };

@@ -51,6 +51,8 @@ void FilterDepthConfig::Validate() const {
   RequirePositive("prior_inverse_depth", prior_inverse_depth);
   RequirePositive("prior_inverse_depth_sigma", prior_inverse_depth_sigma);
   RequireAtLeast("median_max_relative_sigma", median_max_relative_sigma, 0.0);
+  RequireAtLeast("update_extra_sigma_m", update_extra_sigma_m, 0.0);
+  RequirePositive("update_gate_chi2", update_gate_chi2);
 }
 
 void FilterInitConfig::Validate() const {

@@ -100,9 +100,18 @@ struct FilterDepthConfig {
   /// this (at least 3 of them), with sigma 0.71 rho (ROVIO's relative variance 0.5), instead of
   /// the fixed prior; 0 disables.
   double median_max_relative_sigma = 0.3;
+  /// Depth update (an extension; the paper uses depth only at initialisation): a tracked
+  /// feature whose match has a valid depth also updates with z = cos(alpha) cos(beta) / rho,
+  /// noise sigma_z = z^2 s / (f B) plus update_extra_sigma_m, gated at update_gate_chi2 (1 DoF).
+  bool update = true;
+  double update_extra_sigma_m = 0.01;  ///< added to the D435 sigma: registration, edges [m]
+  double update_gate_chi2 = 6.63;      ///< chi-square, 1 DoF, 99 %
 
   template <class Archive>
   void Serialize(Archive& a) {
+    a.Field("update", update);
+    a.Field("update_extra_sigma_m", update_extra_sigma_m);
+    a.Field("update_gate_chi2", update_gate_chi2);
     a.Field("min_depth_m", min_depth_m);
     a.Field("max_depth_m", max_depth_m);
     a.Field("subpixel_px", subpixel_px);

@@ -30,6 +30,8 @@ struct FrameReport {
   int lost = 0;                   ///< slots dropped (misses, out of view, invalid depth)
   int tracked_after = 0;          ///< active slots after feature management
   int depth_initialised = 0;      ///< of the new features, how many got rho from depth
+  int depth_used = 0;             ///< tracked features updated with their measured depth
+  int depth_gated = 0;            ///< ... whose depth failed the gate
   double mean_used_chi2 = 0.0;    ///< mean normalised innovation squared of the used ones
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "estimator/core/so3.h"
 #include "estimator/filter/bearing.h"
@@ -65,7 +66,7 @@ void RobocentricEkf::DropSlot(int slot) {
 }
 
 FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
-                                   const CameraIntrinsics& intrinsics) {
+                                   const CameraIntrinsics& intrinsics, FeatureSearch* search) {
   FrameReport report;
   report.t = t;
   for (const Feature& d : detections) ++report.detected[d.modality];
@@ -90,26 +91,40 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
       ++report.lost;
       continue;
     }
-    const int j = SearchDetection(prediction, slot.descriptor, detections, taken, fc);
-    if (j < 0) {
+    // The match and the modality it counts under: a guided match keeps the slot's.
+    std::optional<Feature> match;
+    FeatureModality modality = slot.modality;
+    int detection_index = -1;
+    if (search != nullptr) {
+      match = search->Search(MakeSearchQuery(prediction, slot, fc));
+    } else {
+      const int j = SearchDetection(prediction, slot.descriptor, detections, taken, fc);
+      if (j >= 0) {
+        detection_index = j;
+        match = detections[j];
+        modality = match->modality;
+      }
+    }
+    if (!match) {
       ++slot.misses;
       continue;
     }
-    const Feature& detection = detections[j];
-    ++report.matched[detection.modality];
+    ++report.matched[modality];
     ++matched_total;
-    const double chi2 = InnovationChi2(prediction, detection.uv_px);
+    const double chi2 = InnovationChi2(prediction, match->uv_px);
     if (!(chi2 <= fc.gate_chi2)) {
-      ++report.gated[detection.modality];
+      ++report.gated[modality];
       ++slot.misses;
       continue;
     }
-    taken[j] = true;
-    ApplyPixelUpdate(i, prediction, detection.uv_px, state_, update_workspace_);
-    ++report.used[detection.modality];
+    if (detection_index >= 0) taken[detection_index] = true;
+    ApplyPixelUpdate(i, prediction, match->uv_px, state_, update_workspace_);
+    ++report.used[modality];
     chi2_sum += chi2;
+    UpdateDepth(i, match->depth_m, intrinsics, report);
     slot.misses = 0;
-    slot.descriptor = detection.descriptor;
+    slot.descriptor = match->descriptor;
+    slot.descriptor_angle_rad = match->angle_rad;
   }
   Eigen::MatrixXd& P = state_.covariance;
   P = 0.5 * (P + P.transpose()).eval();
@@ -131,6 +146,25 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   gating_failure_streak_ = (matched_total > 0 && used_total == 0) ? gating_failure_streak_ + 1 : 0;
   CheckHealth(t, true);
   return report;
+}
+
+void RobocentricEkf::UpdateDepth(int slot_index, double depth_m,
+                                 const CameraIntrinsics& intrinsics, FrameReport& report) {
+  const FilterDepthConfig& dc = config_.depth;
+  if (!dc.update || !(depth_m >= dc.min_depth_m && depth_m <= dc.max_depth_m)) return;
+  const DepthPrediction prediction = PredictDepth(state_.slots[slot_index]);
+  if (!(prediction.z_m > 0.0)) return;
+  // D435: sigma_z = z^2 s / (f B), at the measured depth.
+  const double sigma =
+      depth_m * depth_m * dc.subpixel_px / (intrinsics.fx * dc.baseline_m) + dc.update_extra_sigma_m;
+  const double chi2 =
+      ApplySlotScalarUpdate(slot_index, prediction.d_feature, depth_m - prediction.z_m,
+                            sigma * sigma, dc.update_gate_chi2, state_, update_workspace_);
+  if (chi2 <= dc.update_gate_chi2) {
+    ++report.depth_used;
+  } else {
+    ++report.depth_gated;
+  }
 }
 
 void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::vector<bool>& taken,
@@ -205,6 +239,7 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
     slot.active = true;
     slot.x = {bearing.angles[0], bearing.angles[1], rho};
     slot.descriptor = d.descriptor;
+    slot.descriptor_angle_rad = d.angle_rad;
     slot.modality = d.modality;
     slot.depth_initialised = has_depth;
     slot.misses = 0;

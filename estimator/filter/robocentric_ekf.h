@@ -5,6 +5,7 @@
 
 #include "estimator/core/measurements.h"
 #include "estimator/features/feature.h"
+#include "estimator/features/feature_search.h"
 #include "estimator/filter/filter_config.h"
 #include "estimator/filter/filter_state.h"
 #include "estimator/filter/frame_report.h"
@@ -30,8 +31,11 @@ class RobocentricEkf {
   void Propagate(TimeNs t, const ImuInterval& imu);
 
   /// One camera frame at time t (the filter must have been propagated to t): match, gate,
-  /// update, manage features, check health.
-  FrameReport Update(TimeNs t, const FeatureList& detections, const CameraIntrinsics& intrinsics);
+  /// update, manage features, check health. Tracked features are matched by `search` when one
+  /// is given (guided matching in the frame), else among `detections`; new features always come
+  /// from `detections`.
+  FrameReport Update(TimeNs t, const FeatureList& detections, const CameraIntrinsics& intrinsics,
+                     FeatureSearch* search = nullptr);
 
   const FilterState& state() const { return state_; }
   const FilterConfig& config() const { return config_; }
@@ -41,6 +45,9 @@ class RobocentricEkf {
 
  private:
   void DropSlot(int slot);
+  /// The depth update of a slot just updated with its pixel (filter_config.h, depth.update).
+  void UpdateDepth(int slot, double depth_m, const CameraIntrinsics& intrinsics,
+                   FrameReport& report);
   void AddNewFeatures(const FeatureList& detections, const std::vector<bool>& taken,
                       const CameraIntrinsics& intrinsics, FrameReport& report);
   void CheckHealth(TimeNs t, bool full);

@@ -52,6 +52,20 @@ int SearchDetection(const FeaturePrediction& prediction, const Descriptor256& de
   return best;
 }
 
+SearchQuery MakeSearchQuery(const FeaturePrediction& prediction, const FeatureSlot& slot,
+                            const FilterFeatureConfig& config) {
+  SearchQuery query;
+  query.center_px = prediction.uv_px;
+  query.S_inv = prediction.S.inverse();
+  query.max_chi2 = config.search_sigma * config.search_sigma;
+  query.min_radius_px = config.search_min_radius_px;
+  query.max_radius_px = config.search_max_radius_px;
+  query.descriptor = slot.descriptor;
+  query.angle_rad = slot.descriptor_angle_rad;
+  query.max_distance = config.max_hamming_distance;
+  return query;
+}
+
 void ApplyCorrection(const Eigen::VectorXd& dx, FilterState& state) {
   NavState& nav = state.nav;
   nav.p_WI += dx.segment<3>(kPos);
@@ -79,6 +93,38 @@ void ApplyPixelUpdate(int slot, const FeaturePrediction& prediction,
   P.noalias() += (w.K * S) * w.K.transpose();
   w.dx.noalias() = w.K * (measured_px - prediction.uv_px);
   ApplyCorrection(w.dx, state);
+}
+
+}  // namespace dve::filter
+
+namespace dve::filter {
+
+DepthPrediction PredictDepth(const FeatureSlot& slot) {
+  const double alpha = slot.x[0], beta = slot.x[1], rho = slot.x[2];
+  const double mu_z = std::cos(alpha) * std::cos(beta);
+  DepthPrediction out;
+  out.z_m = mu_z / rho;
+  out.d_feature << -std::sin(alpha) * std::cos(beta) / rho, -std::cos(alpha) * std::sin(beta) / rho,
+      -mu_z / (rho * rho);
+  return out;
+}
+
+double ApplySlotScalarUpdate(int slot, const Eigen::RowVector3d& h, double y, double r,
+                             double gate_chi2, FilterState& state, UpdateWorkspace& w) {
+  Eigen::MatrixXd& P = state.covariance;
+  const int b = FeatureIndex(slot);
+  const double S = h * P.block<3, 3>(b, b) * h.transpose() + r;
+  const double chi2 = y * y / S;
+  if (!(chi2 <= gate_chi2)) return chi2;
+  // Joseph form as in ApplyPixelUpdate, with U = P h^T (n x 1) and K = U / S.
+  w.U.noalias() = P.middleCols<3>(b) * h.transpose();
+  w.K = w.U / S;
+  P.noalias() -= w.K * w.U.transpose();
+  P.noalias() -= w.U * w.K.transpose();
+  P.noalias() += (S * w.K) * w.K.transpose();
+  w.dx = w.K * y;
+  ApplyCorrection(w.dx, state);
+  return chi2;
 }
 
 }  // namespace dve::filter

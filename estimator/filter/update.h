@@ -5,6 +5,7 @@
 
 #include "estimator/core/measurements.h"
 #include "estimator/features/feature.h"
+#include "estimator/features/feature_search.h"
 #include "estimator/filter/filter_config.h"
 #include "estimator/filter/filter_state.h"
 
@@ -31,6 +32,11 @@ int SearchDetection(const FeaturePrediction& prediction, const Descriptor256& de
                     const FeatureList& detections, const std::vector<bool>& taken,
                     const FilterFeatureConfig& config);
 
+/// The guided-matching query of a slot: the same window as SearchDetection, the slot's
+/// descriptor and orientation.
+SearchQuery MakeSearchQuery(const FeaturePrediction& prediction, const FeatureSlot& slot,
+                            const FilterFeatureConfig& config);
+
 /// Squared Mahalanobis distance of an innovation [px] under S.
 double InnovationChi2(const FeaturePrediction& prediction, const Eigen::Vector2d& measured_px);
 
@@ -45,6 +51,20 @@ struct UpdateWorkspace {
 void ApplyPixelUpdate(int slot, const FeaturePrediction& prediction,
                       const Eigen::Vector2d& measured_px, FilterState& state,
                       UpdateWorkspace& workspace);
+
+/// Predicted depth z [m] along the optical axis of one slot, z = cos(alpha) cos(beta) / rho, and
+/// its Jacobian with respect to the slot's (alpha, beta, rho).
+struct DepthPrediction {
+  double z_m = 0.0;
+  Eigen::RowVector3d d_feature = Eigen::RowVector3d::Zero();
+};
+DepthPrediction PredictDepth(const FeatureSlot& slot);
+
+/// EKF update of the whole state with a scalar measurement of one slot that depends on the
+/// slot's three entries only: innovation y, Jacobian h, noise variance r. Returns y^2 / S, the
+/// normalised innovation squared, without updating when it exceeds gate_chi2.
+double ApplySlotScalarUpdate(int slot, const Eigen::RowVector3d& h, double y, double r,
+                             double gate_chi2, FilterState& state, UpdateWorkspace& workspace);
 
 /// Adds an error-state correction dx to the nominal state (boxplus on the attitude).
 void ApplyCorrection(const Eigen::VectorXd& dx, FilterState& state);

@@ -46,7 +46,7 @@ EstimatorUpdateReport EstimateFeedback::AddRgbd(const RgbdFrame& frame, double* 
   const FeatureList features = front_end_.Detect(frame);
   *front_end_s = SecondsSince(start);
   start = std::chrono::steady_clock::now();
-  EstimatorUpdateReport report = estimator_.AddFeatures(frame.t, features, frame.intrinsics);
+  EstimatorUpdateReport report = estimator_.AddFeatures(frame.t, features, frame.intrinsics, front_end_.Search());
   *filter_s = SecondsSince(start);
   return report;
 }

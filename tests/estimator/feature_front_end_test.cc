@@ -57,3 +57,71 @@ TEST(FeatureFrontEndTest, FeedsTheEstimator) {
 
 }  // namespace
 }  // namespace dve
+
+namespace dve {
+namespace {
+
+// Where pixel uv of a frame at X_WC_a (with its planar depth z) lands in a frame at X_WC_b.
+Eigen::Vector2d Transfer(const Eigen::Vector2d& uv, double z, const Eigen::Isometry3d& X_WC_a,
+                         const Eigen::Isometry3d& X_WC_b, const CameraIntrinsics& k) {
+  const Eigen::Vector3d p_a((uv.x() - k.cx) / k.fx * z, (uv.y() - k.cy) / k.fy * z, z);
+  const Eigen::Vector3d p_b = X_WC_b.inverse() * (X_WC_a * p_a);
+  return {k.fx * p_b.x() / p_b.z() + k.cx, k.fy * p_b.y() / p_b.z() + k.cy};
+}
+
+SearchQuery QueryAround(const Feature& tracked, const Eigen::Vector2d& predicted_px,
+                        double sigma_px) {
+  SearchQuery query;
+  query.center_px = predicted_px;
+  query.S_inv = Eigen::Matrix2d::Identity() / (sigma_px * sigma_px);
+  query.descriptor = tracked.descriptor;
+  query.angle_rad = tracked.angle_rad;
+  return query;
+}
+
+TEST(GuidedSearchTest, FindsTrackedFeaturesNextFrameFromAnOffsetPrediction) {
+  testing::SyntheticWorld world;
+  world.light = 1.0;
+  const Eigen::Isometry3d X_a =
+      testing::LookPose({0.35, 0.1, 1.0}, Eigen::Vector3d(-0.12, 1.0, -0.3), 0.0);
+  const Eigen::Isometry3d X_b =
+      testing::LookPose({0.39, 0.12, 1.01}, Eigen::Vector3d(-0.14, 1.0, -0.29), 0.01);
+  const RgbdFrame a = testing::RenderSynthetic(world, X_a);
+  const RgbdFrame b = testing::RenderSynthetic(world, X_b);
+  FeatureExtractor extractor(FeaturesConfig{});
+  const FeatureList tracked = extractor.Extract(a);
+  extractor.Extract(b);  // the frame the searches run in
+  int searched = 0, found = 0, correct = 0;
+  for (const Feature& f : tracked) {
+    if (!(f.depth_m > 0.0)) continue;
+    const Eigen::Vector2d truth = Transfer(f.uv_px, f.depth_m, X_a, X_b, a.intrinsics);
+    if (truth.x() < 40 || truth.y() < 40 || truth.x() > 600 || truth.y() > 440) continue;
+    ++searched;
+    // The prediction is 2.5 px off; the window (4 sigma of 2 px) still holds the truth.
+    const auto match = extractor.Search(QueryAround(f, truth + Eigen::Vector2d(2.0, -1.5), 2.0));
+    if (!match) continue;
+    ++found;
+    correct += (match->uv_px - truth).norm() <= 1.5;
+  }
+  ASSERT_GE(searched, 20);
+  EXPECT_GE(found, searched / 2);
+  // Measured: 82 of 92 within 1.5 px; the rest lie 1.8-5.3 px off, along edges.
+  EXPECT_GE(correct, 0.85 * found);
+}
+
+TEST(GuidedSearchTest, RefusesDescriptorsWithoutContentAndAmbiguousWindows) {
+  RgbdFrame flat;
+  flat.color = cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  flat.depth = cv::Mat(480, 640, CV_32FC1, cv::Scalar(2.0f));
+  FeatureExtractor extractor(FeaturesConfig{});
+  extractor.Extract(flat);
+  Feature empty;  // no bits set: it would match every pixel of a flat wall
+  EXPECT_FALSE(extractor.Search(QueryAround(empty, {320, 240}, 2.0)).has_value());
+  Feature some;
+  for (int i = 0; i < 64; ++i) some.descriptor.set(4 * i);
+  // Every pixel of the flat frame is equally far from it: nothing is distinct.
+  EXPECT_FALSE(extractor.Search(QueryAround(some, {320, 240}, 2.0)).has_value());
+}
+
+}  // namespace
+}  // namespace dve

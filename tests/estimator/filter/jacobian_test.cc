@@ -289,5 +289,50 @@ TEST(UpdateTest, JosephUpdateMatchesTextbookForm) {
   EXPECT_LT(RelativeError(w.dx, K * (z - pred.uv_px)), 1e-10);
 }
 
+TEST(UpdateJacobianTest, DepthOfStateTouchesOnlyTheFeature) {
+  PropagationCase c(0.005);
+  const int slot = 1;
+  const DepthPrediction pred = PredictDepth(c.state.slots[slot]);
+  const auto depth = [&](const VectorXd& dx) -> VectorXd {
+    return VectorXd::Constant(1, PredictDepth(BoxPlus(c.state, dx).slots[slot]).z_m);
+  };
+  MatrixXd H = MatrixXd::Zero(1, c.dim());
+  H.middleCols<3>(FeatureIndex(slot)) = pred.d_feature;
+  EXPECT_LT(RelativeError(H, NumericJacobian(depth, VectorXd::Zero(c.dim()))), kTolerance);
+  const Eigen::Vector3d& x = c.state.slots[slot].x;
+  EXPECT_NEAR(pred.z_m, std::cos(x[0]) * std::cos(x[1]) / x[2], 1e-12);
+}
+
+TEST(UpdateTest, ScalarSlotUpdateMatchesTextbookFormAndGates) {
+  PropagationCase c(0.005);
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(c.dim(), c.dim());
+  for (int r = 0; r < FeatureIndex(3); ++r) {
+    for (int k = 0; k <= r; ++k) L(r, k) = 0.05 * std::cos(1.0 + r * 3 + k * 7) + 0.1 * (r == k);
+  }
+  c.state.covariance = L * L.transpose();
+  const MatrixXd P0 = c.state.covariance;
+  const int slot = 2;
+  const DepthPrediction pred = PredictDepth(c.state.slots[slot]);
+  const double r = 0.02 * 0.02, y = 0.03;
+  MatrixXd H = MatrixXd::Zero(1, c.dim());
+  H.middleCols<3>(FeatureIndex(slot)) = pred.d_feature;
+  const double S = (H * P0 * H.transpose())(0, 0) + r;
+
+  // A gate below the innovation's chi-square leaves the state alone.
+  FilterState untouched = c.state;
+  UpdateWorkspace w;
+  EXPECT_NEAR(ApplySlotScalarUpdate(slot, pred.d_feature, y, r, 0.5 * y * y / S, untouched, w),
+              y * y / S, 1e-12);
+  EXPECT_EQ(untouched.covariance, P0);
+
+  EXPECT_NEAR(ApplySlotScalarUpdate(slot, pred.d_feature, y, r, 1e9, c.state, w), y * y / S,
+              1e-12);
+  const MatrixXd K = P0 * H.transpose() / S;
+  const MatrixXd IKH = MatrixXd::Identity(c.dim(), c.dim()) - K * H;
+  const MatrixXd joseph = IKH * P0 * IKH.transpose() + r * K * K.transpose();
+  EXPECT_LT(RelativeError(c.state.covariance, joseph), 1e-10);
+  EXPECT_LT(RelativeError(w.dx, K * y), 1e-10);
+}
+
 }  // namespace
 }  // namespace dve::filter

@@ -116,7 +116,17 @@ INSTANTIATE_TEST_SUITE_P(
         ValidationCase{"estimator:\n  features:\n    match:\n      max_distance: 257\n",
                        "bad.yaml:4: estimator.features.match.max_distance: must be in [0, 256], got 257"},
         ValidationCase{"estimator:\n  features:\n    match:\n      ratio: 0\n",
-                       "bad.yaml:4: estimator.features.match.ratio: must be in [0.01, 1], got 0"}));
+                       "bad.yaml:4: estimator.features.match.ratio: must be in [0.01, 1], got 0"},
+        ValidationCase{"estimator:\n  features:\n    match:\n      search_grid_step_px: 0\n",
+                       "bad.yaml:4: estimator.features.match.search_grid_step_px: must be in [1, 8], got 0"},
+        ValidationCase{"estimator:\n  features:\n    match:\n      search_ratio: 1.5\n",
+                       "bad.yaml:4: estimator.features.match.search_ratio: must be in [0.01, 1], got 1.5"},
+        ValidationCase{"estimator:\n  features:\n    match:\n      search_exclusion_px: -1\n",
+                       "bad.yaml:4: estimator.features.match.search_exclusion_px: must be >= 0, got -1"},
+        ValidationCase{"estimator:\n  features:\n    match:\n      search_min_bits: 300\n",
+                       "bad.yaml:4: estimator.features.match.search_min_bits: must be in [0, 256], got 300"},
+        ValidationCase{"estimator:\n  features:\n    brand:\n      visual_margin_dn: -1\n",
+                       "bad.yaml:4: estimator.features.brand.visual_margin_dn: must be in [0, 255], got -1"}));
 
 }  // namespace
 }  // namespace dve
