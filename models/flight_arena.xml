@@ -95,6 +95,34 @@
           material="arena_crate"/>
     <geom name="arena_crate_5" type="box" pos="4.6 -2.5 0.5" size="0.5 0.5 0.5"
           material="arena_crate" euler="0 0 35"/>
+    <!-- A storage zone along the east end, 1.25-1.75 m beyond the rectangle's east edge: a long
+         shelf with boxes, crate stacks at its ends and tall boxes along the long sides, so the
+         forward camera (looking east) has depth structure within the D435's 6 m over the whole
+         rectangle, also where the east half is too dark for the colour image. -->
+    <body name="arena_shelf" pos="3.9 0 0">
+      <geom type="box" pos="0 1.25 0.9" size="0.25 0.03 0.9" material="arena_pillar"/>
+      <geom type="box" pos="0 -1.25 0.9" size="0.25 0.03 0.9" material="arena_pillar"/>
+      <geom type="box" pos="0 0 0.35" size="0.25 1.25 0.02" material="arena_crate"/>
+      <geom type="box" pos="0 0 0.95" size="0.25 1.25 0.02" material="arena_crate"/>
+      <geom type="box" pos="0 0 1.55" size="0.25 1.25 0.02" material="arena_crate"/>
+      <geom type="box" pos="0.02 -0.7 0.52" size="0.18 0.25 0.15" material="arena_crate"/>
+      <geom type="box" pos="0.0 0.5 0.49" size="0.2 0.2 0.12" material="arena_crate"/>
+      <geom type="box" pos="-0.02 -0.1 1.12" size="0.16 0.3 0.15" material="arena_crate"/>
+      <geom type="box" pos="0.0 0.85 1.1" size="0.15 0.15 0.13" material="arena_crate"/>
+      <geom type="box" pos="0.0 0.1 1.7" size="0.2 0.35 0.13" material="arena_crate"/>
+      <geom type="box" pos="0.0 -0.9 1.68" size="0.15 0.18 0.11" material="arena_crate"/>
+    </body>
+    <geom name="arena_stack_se_1" type="box" pos="3.55 -2.4 0.45" size="0.4 0.4 0.45"
+          material="arena_crate" euler="0 0 10"/>
+    <geom name="arena_stack_se_2" type="box" pos="3.6 -2.35 1.15" size="0.3 0.3 0.25"
+          material="arena_crate" euler="0 0 -15"/>
+    <geom name="arena_stack_ne_1" type="box" pos="3.4 2.5 0.6" size="0.35 0.45 0.6"
+          material="arena_crate" euler="0 0 -20"/>
+    <geom name="arena_tall_box_s" type="box" pos="1.2 -2.65 0.7" size="0.3 0.3 0.7"
+          material="arena_crate" euler="0 0 30"/>
+    <geom name="arena_tall_box_n" type="box" pos="0.6 2.6 0.75" size="0.3 0.25 0.75"
+          material="arena_crate" euler="0 0 -10"/>
+
     <geom name="arena_pillar_1" type="cylinder" pos="-1.5 2.8 2.5" size="0.2 2.5"
           material="arena_pillar"/>
     <geom name="arena_pillar_2" type="cylinder" pos="1.5 -2.8 2.5" size="0.2 2.5"

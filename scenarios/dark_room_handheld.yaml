@@ -50,6 +50,9 @@ estimator:
   features:
     selection:
       gamma: 0.5
+    # I_DN of the default camera model, measured by `dve calibrate dark-noise` (README).
+    brand:
+      dark_noise_intensity: 7.086
 pass_criteria:
   ate_rmse_max_m: 0.15               # the issue's criterion for the hand-held run
   no_divergence: true

@@ -51,6 +51,9 @@ estimator:
   features:
     selection:
       gamma: 0.5                     # multimodal: visual and depth scores weighted equally
+    # I_DN of the default camera model, measured by `dve calibrate dark-noise` (README).
+    brand:
+      dark_noise_intensity: 7.086
 # The issue's criteria for the paper's flight (not tuned to any run).
 pass_criteria:
   ate_rmse_max_m: 0.10               # posyaw-aligned ATE RMSE

@@ -15,7 +15,6 @@ BrandExtractor::BrandExtractor(const BrandConfig& config, const BrandPattern& pa
   config_.Validate();
   cos_normal_angle_ = std::cos(config_.normal_angle_deg * M_PI / 180.0);
   patch_test_ = config_.visual_test == "patch_mean_dark_noise";
-  visual_margin_ = patch_test_ ? config_.visual_margin_dn : 0.0;
 }
 
 void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
@@ -138,7 +137,7 @@ void BrandExtractor::PairTests(const Sample* samples, BrandResult& out) const {
   for (int i = 0; i < kBrandPairCount; ++i) {
     const Sample& a = samples[2 * i];
     const Sample& b = samples[2 * i + 1];
-    const bool visual_bit = a.intensity + visual_margin_ < b.intensity;
+    const bool visual_bit = a.intensity < b.intensity;
     const bool depth_bit = a.has_normal & b.has_normal &
                            (a.normal.dot(b.normal) <= cos_normal_angle_) &
                            ((a.point - b.point).dot(a.normal - b.normal) < 0.0);

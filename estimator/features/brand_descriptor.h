@@ -13,8 +13,7 @@
 /// The BRAND descriptor (Nascimento et al., IROS 2012) with the visual test of the paper's
 /// eq. 4. For each of the 256 pattern pairs (p1, p2), rotated by the keypoint orientation and
 /// scaled by the keypoint depth:
-///  - visual bit (eq. 4): max(0, mean9x9(p1) - I_DN) + margin < max(0, mean9x9(p2) - I_DN)
-///    (margin visual_margin_dn, 0 by default as in the paper); with
+///  - visual bit (eq. 4): max(0, mean9x9(p1) - I_DN) < max(0, mean9x9(p2) - I_DN); with
 ///    visual_test "pixel" the original comparison I(p1) < I(p2) (eq. 3);
 ///  - depth bit (BRAND): n1 . n2 <= cos(45 deg) and (P1 - P2) . (n1 - n2) < 0, with P the 3D
 ///    points in C and n unit normals pointing toward the camera; 0 wherever depth or a normal is
@@ -61,6 +60,9 @@ class BrandExtractor {
   /// between frames while a dark image makes the measured angle noisy.
   BrandResult DescribeOriented(const Eigen::Vector2d& uv_px, double angle_rad) const;
 
+  /// The frame's registered depth [m], 0 where missing.
+  const cv::Mat& depth() const { return depth_; }
+
  private:
   /// What the two tests need of one sample point. Left uninitialised: Describe writes every
   /// field of its 512 samples (zeros where there is no normal).
@@ -83,7 +85,6 @@ class BrandExtractor {
   BrandPattern pattern_;
   double cos_normal_angle_ = 0.0;
   bool patch_test_ = true;
-  double visual_margin_ = 0.0;  ///< visual_margin_dn for the patch test, 0 for the pixel test
   cv::Mat gray_;
   cv::Mat depth_;
   cv::Mat integral_;        ///< CV_32SC1, (rows+1) x (cols+1)

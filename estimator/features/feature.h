@@ -25,6 +25,13 @@ inline int HammingDistance(const Descriptor256& a, const Descriptor256& b) {
   return static_cast<int>((a ^ b).count());
 }
 
+/// The local depth shape around a keypoint: kDepthTemplateSide^2 samples, MatchConfig's
+/// template_step_px apart, of the smoothed depth minus the keypoint's, clipped to
+/// +-template_clip_m [m]; NaN where depth is missing. Guided matching tracks with it the depth
+/// features whose descriptor has too few bits set (flat, dark surroundings).
+inline constexpr int kDepthTemplateSide = 9;
+using DepthTemplate = std::array<float, kDepthTemplateSide * kDepthTemplateSide>;
+
 struct Feature {
   Eigen::Vector2d uv_px = Eigen::Vector2d::Zero();  ///< keypoint position [px]
   double score = 0.0;                 ///< combined score C_s at the keypoint, in [0, s_sat]
@@ -32,6 +39,7 @@ struct Feature {
   double depth_m = 0.0;               ///< registered depth at the keypoint [m]; 0 = none
   Descriptor256 descriptor;           ///< modified BRAND descriptor
   double angle_rad = 0.0;             ///< the descriptor's orientation, image axes [rad]
+  DepthTemplate depth_template{};     ///< depth shape around the keypoint (see above) [m]
 };
 
 using FeatureList = std::vector<Feature>;

@@ -1,6 +1,10 @@
 #include "estimator/features/feature_extractor.h"
 
 #include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 
@@ -58,6 +62,7 @@ FeatureList FeatureExtractor::Extract(const RgbdFrame& frame, FrontEndReport* re
     f.depth_m = brand.depth_m;
     f.descriptor = brand.descriptor;
     f.angle_rad = brand.angle_rad;
+    f.depth_template = TemplateAt(f.uv_px);
     features.push_back(f);
   }
   if (report != nullptr) {
@@ -90,16 +95,69 @@ FeatureList FeatureExtractor::DescribeAt(const RgbdFrame& frame,
     f.depth_m = brand.depth_m;
     f.descriptor = brand.descriptor;
     f.angle_rad = brand.angle_rad;
+    f.depth_template = TemplateAt(f.uv_px);
     features.push_back(f);
   }
   return features;
 }
 
+DepthTemplate FeatureExtractor::TemplateAt(const Eigen::Vector2d& uv_px) const {
+  const MatchConfig& mc = config_.match;
+  const cv::Mat& depth = brand_.depth();
+  const int u = static_cast<int>(std::lround(uv_px.x()));
+  const int v = static_cast<int>(std::lround(uv_px.y()));
+  const auto at = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= depth.cols || y >= depth.rows) return 0.0f;
+    return depth.at<float>(y, x);
+  };
+  DepthTemplate out;
+  out.fill(std::numeric_limits<float>::quiet_NaN());
+  // The reference depth: the keypoint's, or where the D435 dropped it (depth features sit on
+  // edges, where it often does), the nearest of its 8 neighbours.
+  float reference = at(u, v);
+  for (int k = 0; k < 9 && !(reference > 0.0f); ++k) {
+    if (k != 4) reference = at(u + k % 3 - 1, v + k / 3 - 1);
+  }
+  if (!(reference > 0.0f)) return out;
+  const float clip = static_cast<float>(mc.template_clip_m);
+  constexpr int kHalf = kDepthTemplateSide / 2;
+  const int step = mc.template_step_px;
+  for (int j = 0; j < kDepthTemplateSide; ++j) {
+    for (int i = 0; i < kDepthTemplateSide; ++i) {
+      const float z = at(u + (i - kHalf) * step, v + (j - kHalf) * step);
+      if (z > 0.0f) out[j * kDepthTemplateSide + i] = std::clamp(z - reference, -clip, clip);
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// Mean absolute difference over the samples valid in both [m]; +inf with too few of them.
+double TemplateCost(const DepthTemplate& a, const DepthTemplate& b, double min_valid_fraction) {
+  double sum = 0.0;
+  int valid = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (std::isnan(a[k]) || std::isnan(b[k])) continue;
+    sum += std::fabs(a[k] - b[k]);
+    ++valid;
+  }
+  if (valid == 0 || valid < min_valid_fraction * static_cast<double>(a.size())) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return sum / valid;
+}
+
+}  // namespace
+
 std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
   DVE_DEMAND(!gray_.empty());
   const MatchConfig& mc = config_.match;
-  // A descriptor with almost no bits set matches every flat, dark pixel equally well.
-  if (static_cast<int>(query.descriptor.count()) < mc.search_min_bits) return std::nullopt;
+  // A descriptor with almost no bits set matches every flat, dark pixel equally well: such a
+  // feature is searched by its depth shape instead.
+  const bool by_descriptor = !query.by_depth_shape &&
+                             static_cast<int>(query.descriptor.count()) >= mc.search_min_bits;
+  const double max_cost = by_descriptor ? query.max_distance : mc.template_max_cost_m;
   const int cols = gray_.cols, rows = gray_.rows;
   using Candidate = SearchCandidate;
   std::vector<Candidate>& candidates = search_candidates_;
@@ -107,19 +165,25 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
   const auto consider = [&](const Eigen::Vector2d& uv) {
     if (uv.x() < 0 || uv.y() < 0 || uv.x() > cols - 1 || uv.y() > rows - 1) return;
     if (!query.Contains(uv)) return;
-    BrandResult brand = brand_.DescribeOriented(uv, query.angle_rad);
-    const int distance = HammingDistance(query.descriptor, brand.descriptor);
-    candidates.push_back({uv, distance, std::move(brand)});
+    if (by_descriptor) {
+      BrandResult brand = brand_.DescribeOriented(uv, query.angle_rad);
+      const double distance = HammingDistance(query.descriptor, brand.descriptor);
+      candidates.push_back({uv, distance, std::move(brand)});
+    } else {
+      const double cost = TemplateCost(query.depth_template, TemplateAt(uv),
+                                       mc.template_min_valid_fraction);
+      if (std::isfinite(cost)) candidates.push_back({uv, cost, BrandResult{}});
+    }
   };
-  // Smallest distance; the pixel nearest the prediction breaks a tie.
+  // Smallest cost; the pixel nearest the prediction breaks a tie.
   const auto best_of = [&]() {
     std::size_t best = 0;
     for (std::size_t k = 1; k < candidates.size(); ++k) {
       const Candidate& c = candidates[k];
       const Candidate& b = candidates[best];
-      if (c.distance < b.distance ||
-          (c.distance == b.distance && (c.uv - query.center_px).squaredNorm() <
-                                           (b.uv - query.center_px).squaredNorm())) {
+      if (c.cost < b.cost ||
+          (c.cost == b.cost && (c.uv - query.center_px).squaredNorm() <
+                                   (b.uv - query.center_px).squaredNorm())) {
         best = k;
       }
     }
@@ -145,22 +209,25 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
       if (du != 0 || dv != 0) consider(coarse + Eigen::Vector2d(du, dv));
     }
   }
-  const Candidate& best = candidates[best_of()];
-  if (best.distance > query.max_distance) return std::nullopt;
+  const Candidate best = candidates[best_of()];
+  if (best.cost > max_cost) return std::nullopt;
   // Distinctiveness: the best grid point away from the match must be clearly worse.
   const double exclusion2 = mc.search_exclusion_px * mc.search_exclusion_px;
-  int runner_up = 257;
+  double runner_up = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < grid_count; ++k) {
     if ((candidates[k].uv - best.uv).squaredNorm() > exclusion2) {
-      runner_up = std::min(runner_up, candidates[k].distance);
+      runner_up = std::min(runner_up, candidates[k].cost);
     }
   }
-  if (runner_up <= 256 && !(best.distance < mc.search_ratio * runner_up)) return std::nullopt;
+  if (std::isfinite(runner_up) && !(best.cost < mc.search_ratio * runner_up)) return std::nullopt;
   Feature match;
   match.uv_px = best.uv;
-  match.depth_m = best.brand.depth_m;
-  match.descriptor = best.brand.descriptor;
-  match.angle_rad = best.brand.angle_rad;
+  const BrandResult brand =
+      by_descriptor ? best.brand : brand_.DescribeOriented(best.uv, query.angle_rad);
+  match.depth_m = brand.depth_m;
+  match.descriptor = brand.descriptor;
+  match.angle_rad = brand.angle_rad;
+  match.depth_template = TemplateAt(best.uv);
   return match;
 }
 

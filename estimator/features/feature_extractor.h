@@ -64,9 +64,11 @@ class FeatureExtractor : public FeatureSearch {
   /// One described pixel of a guided search; the vector is kept to reuse its memory.
   struct SearchCandidate {
     Eigen::Vector2d uv;
-    int distance;
+    double cost;  ///< Hamming distance [bits] or template difference [m]
     BrandResult brand;
   };
+  /// The depth template at a pixel (feature.h).
+  DepthTemplate TemplateAt(const Eigen::Vector2d& uv_px) const;
   std::vector<SearchCandidate> search_candidates_;
 };
 

@@ -22,6 +22,10 @@ struct SearchQuery {
   Descriptor256 descriptor;     ///< the tracked feature's last descriptor
   double angle_rad = 0.0;       ///< its descriptor orientation: candidates are described with it
   int max_distance = 80;        ///< a match differs in at most this many bits
+  DepthTemplate depth_template{};  ///< its depth shape
+  /// Search by the depth shape rather than the descriptor (the filter asks so for features the
+  /// depth map selected); an empty descriptor is always searched by shape.
+  bool by_depth_shape = false;
 
   /// Whether a pixel lies inside the window.
   bool Contains(const Eigen::Vector2d& uv_px) const {
@@ -36,7 +40,8 @@ class FeatureSearch {
  public:
   virtual ~FeatureSearch() = default;
   /// The best match of `query` in the current frame (smallest Hamming distance inside the
-  /// window, at most query.max_distance), or nullopt.
+  /// window, at most query.max_distance; or the closest depth shape where the descriptor has
+  /// too few bits to search with), or nullopt.
   virtual std::optional<Feature> Search(const SearchQuery& query) = 0;
 };
 

@@ -40,7 +40,6 @@ void BrandConfig::Validate() const {
   RequireOneOf("visual_test", visual_test, {"patch_mean_dark_noise", "pixel"});
   RequireInRange("patch_half_size_px", patch_half_size_px, 0, 20);
   RequireInRange("dark_noise_intensity", dark_noise_intensity, 0.0, 255.0);
-  RequireInRange("visual_margin_dn", visual_margin_dn, 0.0, 255.0);
   RequireInRange("normal_angle_deg", normal_angle_deg, 0.0, 180.0);
   RequireInRange("depth_smoothing_half_size_px", depth_smoothing_half_size_px, 0, 20);
   RequireInRange("normal_step_px", normal_step_px, 1, 20);
@@ -66,6 +65,10 @@ void MatchConfig::Validate() const {
   RequireInRange("search_ratio", search_ratio, 0.01, 1.0);
   RequireAtLeast("search_exclusion_px", search_exclusion_px, 0.0);
   RequireInRange("search_min_bits", search_min_bits, 0, 256);
+  RequireInRange("template_step_px", template_step_px, 1, 8);
+  RequirePositive("template_clip_m", template_clip_m);
+  RequirePositive("template_max_cost_m", template_max_cost_m);
+  RequireInRange("template_min_valid_fraction", template_min_valid_fraction, 0.0, 1.0);
 }
 
 void FeaturesConfig::Validate() const {

@@ -103,10 +103,6 @@ struct BrandConfig {
   std::string visual_test = "patch_mean_dark_noise";
   int patch_half_size_px = 4;         ///< 4 gives the paper's 9x9 patches
   double dark_noise_intensity = 3.0;  ///< I_DN [DN, 8 bit]; measure it on dark frames (README)
-  /// Margin of the visual test [DN]: bit set when mean1 + margin < mean2. 0 is eq. 4 as written;
-  /// a margin of a few noise sigmas of a patch mean keeps near-equal dim patches from flipping
-  /// bits with the camera's shot noise (an extension; not in the paper).
-  double visual_margin_dn = 0.0;
   double normal_angle_deg = 45.0;     ///< depth bit needs n1 . n2 <= cos(this)
   int depth_smoothing_half_size_px = 2;  ///< box smoothing of depth before normals [px]
   int normal_step_px = 3;             ///< normals from central differences over +-step [px]
@@ -128,7 +124,6 @@ struct BrandConfig {
     a.Field("visual_test", visual_test);
     a.Field("patch_half_size_px", patch_half_size_px);
     a.Field("dark_noise_intensity", dark_noise_intensity);
-    a.Field("visual_margin_dn", visual_margin_dn);
     a.Field("normal_angle_deg", normal_angle_deg);
     a.Field("depth_smoothing_half_size_px", depth_smoothing_half_size_px);
     a.Field("normal_step_px", normal_step_px);
@@ -161,6 +156,13 @@ struct MatchConfig {
   double search_ratio = 0.8;
   double search_exclusion_px = 3.0;
   int search_min_bits = 16;  ///< a query descriptor needs this many bits set to be searched
+  /// Below search_min_bits the depth template (feature.h) is searched instead: mean absolute
+  /// difference over the samples valid in both, at most template_max_cost_m, with at least
+  /// template_min_valid_fraction of the samples valid; the same ratio test.
+  int template_step_px = 2;            ///< spacing of the template samples [px]
+  double template_clip_m = 0.25;       ///< relative depths are clipped to +- this [m]
+  double template_max_cost_m = 0.03;   ///< largest accepted mean absolute difference [m]
+  double template_min_valid_fraction = 0.6;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -171,6 +173,10 @@ struct MatchConfig {
     a.Field("search_ratio", search_ratio);
     a.Field("search_exclusion_px", search_exclusion_px);
     a.Field("search_min_bits", search_min_bits);
+    a.Field("template_step_px", template_step_px);
+    a.Field("template_clip_m", template_clip_m);
+    a.Field("template_max_cost_m", template_max_cost_m);
+    a.Field("template_min_valid_fraction", template_min_valid_fraction);
   }
   void Validate() const;
 };

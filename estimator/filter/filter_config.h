@@ -64,6 +64,9 @@ struct FilterFeatureConfig {
   int max_misses = 3;                  ///< frames in a row without a used match before a drop
   double min_spacing_px = 15.0;        ///< a new feature keeps this distance to tracked ones [px]
   double image_margin_px = 2.0;        ///< predicted pixels this close to the border are lost
+  /// Guided matching tracks features the depth map selected by their depth shape instead of the
+  /// descriptor (feature_search.h).
+  bool track_depth_by_shape = true;
   double bearing_random_walk = 0.0;    ///< extra bearing process noise [rad/sqrt(s)]
   double inverse_depth_random_walk = 0.0;  ///< extra inverse-depth process noise [1/m/sqrt(s)]
 
@@ -71,6 +74,7 @@ struct FilterFeatureConfig {
   void Serialize(Archive& a) {
     a.Field("max_features", max_features);
     a.Field("pixel_noise_px", pixel_noise_px);
+    a.Field("track_depth_by_shape", track_depth_by_shape);
     a.Field("search_sigma", search_sigma);
     a.Field("search_min_radius_px", search_min_radius_px);
     a.Field("search_max_radius_px", search_max_radius_px);

@@ -49,6 +49,7 @@ struct FeatureSlot {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();  ///< (alpha [rad], beta [rad], rho [1/m]) in C
   Descriptor256 descriptor;                     ///< descriptor of the last used observation
   double descriptor_angle_rad = 0.0;            ///< its orientation, image axes [rad]
+  DepthTemplate depth_template{};               ///< depth shape of that observation [m]
   FeatureModality modality = FeatureModality::kVisual;  ///< modality at initialisation
   bool depth_initialised = false;  ///< rho came from a depth measurement, not the prior
   int misses = 0;                  ///< frames in a row without a used match

@@ -125,6 +125,7 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
     slot.misses = 0;
     slot.descriptor = match->descriptor;
     slot.descriptor_angle_rad = match->angle_rad;
+    slot.depth_template = match->depth_template;
   }
   Eigen::MatrixXd& P = state_.covariance;
   P = 0.5 * (P + P.transpose()).eval();
@@ -240,6 +241,7 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
     slot.x = {bearing.angles[0], bearing.angles[1], rho};
     slot.descriptor = d.descriptor;
     slot.descriptor_angle_rad = d.angle_rad;
+    slot.depth_template = d.depth_template;
     slot.modality = d.modality;
     slot.depth_initialised = has_depth;
     slot.misses = 0;

@@ -63,6 +63,8 @@ SearchQuery MakeSearchQuery(const FeaturePrediction& prediction, const FeatureSl
   query.descriptor = slot.descriptor;
   query.angle_rad = slot.descriptor_angle_rad;
   query.max_distance = config.max_hamming_distance;
+  query.depth_template = slot.depth_template;
+  query.by_depth_shape = config.track_depth_by_shape && slot.modality == FeatureModality::kDepth;
   return query;
 }
 

@@ -158,7 +158,7 @@ TEST(FilterConfigTest, SerializeNamesEveryFieldOnce) {
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
   // gravity + imu_noise 4 + extrinsics 4 + features 12 + depth 7 + init 9 + health 4.
-  EXPECT_EQ(collector.keys.size(), 44u);
+  EXPECT_EQ(collector.keys.size(), 45u);
   EXPECT_THAT(collector.keys, ::testing::Contains("features.gate_chi2"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.median_max_relative_sigma"));
 }

@@ -17,19 +17,39 @@ TEST(FlightArenaTest, RectangleFitsWithMargin) {
   WorldView arena("models/flight_arena.xml");
   const mjModel* m = arena.plant().mujoco().model();
   const mjData* d = arena.plant().mujoco().data();
-  // Margin: no obstacle and no wall within 1 m of the path, beyond the vehicle's own 0.43 m
-  // reach (arm 0.29 m + propeller radius 0.14 m).
-  constexpr double kClearance = 1.0 + 0.43;
-  EXPECT_GE(6.0 - 2.4, kClearance);    // east and west walls at x = +-6
-  EXPECT_GE(4.0 - 0.975, kClearance);  // north and south walls at y = +-4
+  // Margin: no obstacle within 0.75 m of the path (no wall within 1 m), beyond the vehicle's own
+  // 0.43 m reach (arm 0.29 m + propeller radius 0.14 m). The east storage zone stands as near
+  // as that so the forward camera has depth structure within the D435's range.
+  constexpr double kClearance = 0.75 + 0.43;
+  constexpr double kWallClearance = 1.0 + 0.43;
+  EXPECT_GE(6.0 - 2.4, kWallClearance);    // east and west walls at x = +-6
+  EXPECT_GE(4.0 - 0.975, kWallClearance);  // north and south walls at y = +-4
+  const int vehicle = mj_name2id(m, mjOBJ_BODY, "vehicle");
+  ASSERT_GE(vehicle, 0);
+  int checked = 0;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_type[g] == mjGEOM_PLANE) continue;  // floor, walls, ceiling: checked above
+    if (m->body_rootid[m->geom_bodyid[g]] == vehicle) continue;  // the vehicle itself
     const mjtNum* size = m->geom_size + 3 * g;
-    const double reach = m->geom_type[g] == mjGEOM_CYLINDER ? size[0] : std::hypot(size[0], size[1]);
-    const double distance = DistanceToRectangle(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1]);
-    if (m->geom_bodyid[g] != 0) continue;  // the vehicle itself
-    EXPECT_GT(distance - reach, kClearance) << mj_id2name(m, mjOBJ_GEOM, g);
+    const mjtNum* p = d->geom_xpos + 3 * g;
+    const mjtNum* R = d->geom_xmat + 9 * g;  // row-major, geom axes in the columns
+    double distance = DistanceToRectangle(p[0], p[1]) - size[0];  // cylinders and spheres
+    if (m->geom_type[g] == mjGEOM_BOX) {
+      // The footprint's outline, sampled every ~1 cm (boxes here stand upright).
+      distance = 1e9;
+      for (int k = 0; k < 400; ++k) {
+        const double t = -1.0 + 2.0 * (k % 100) / 99.0;
+        const double a = k < 200 ? t : (k < 300 ? -1.0 : 1.0);
+        const double b = k < 100 ? -1.0 : (k < 200 ? 1.0 : t);
+        const double x = p[0] + R[0] * a * size[0] + R[1] * b * size[1];
+        const double y = p[1] + R[3] * a * size[0] + R[4] * b * size[1];
+        distance = std::min(distance, DistanceToRectangle(x, y));
+      }
+    }
+    EXPECT_GT(distance, kClearance) << mj_id2name(m, mjOBJ_GEOM, g);
+    ++checked;
   }
+  EXPECT_GE(checked, 20);  // the arena's crates, pillars, boxes and the shelf's parts
 }
 
 TEST(FlightArenaTest, LitHalfIsTexturedAndDarkHalfIsNearlyBlack) {

@@ -124,9 +124,7 @@ INSTANTIATE_TEST_SUITE_P(
         ValidationCase{"estimator:\n  features:\n    match:\n      search_exclusion_px: -1\n",
                        "bad.yaml:4: estimator.features.match.search_exclusion_px: must be >= 0, got -1"},
         ValidationCase{"estimator:\n  features:\n    match:\n      search_min_bits: 300\n",
-                       "bad.yaml:4: estimator.features.match.search_min_bits: must be in [0, 256], got 300"},
-        ValidationCase{"estimator:\n  features:\n    brand:\n      visual_margin_dn: -1\n",
-                       "bad.yaml:4: estimator.features.brand.visual_margin_dn: must be in [0, 255], got -1"}));
+                       "bad.yaml:4: estimator.features.match.search_min_bits: must be in [0, 256], got 300"}));
 
 }  // namespace
 }  // namespace dve
