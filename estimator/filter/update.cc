@@ -97,10 +97,6 @@ void ApplyPixelUpdate(int slot, const FeaturePrediction& prediction,
   ApplyCorrection(w.dx, state);
 }
 
-}  // namespace dve::filter
-
-namespace dve::filter {
-
 DepthPrediction PredictDepth(const FeatureSlot& slot) {
   const double alpha = slot.x[0], beta = slot.x[1], rho = slot.x[2];
   const double mu_z = std::cos(alpha) * std::cos(beta);
