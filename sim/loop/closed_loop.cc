@@ -261,6 +261,10 @@ void ClosedLoop::SenseAndEstimate() {
     timing_.filter_s += filter_s;
     ++summary_.camera_frames;
     frames_.push_back(record);
+    if (frame_observer_) {
+      frame_observer_(frame, estimate_feedback_->last_detections(),
+                      estimate_feedback_->estimator());
+    }
     if (recorder_) {
       recorder_->RecordFrame(record.update.frame, record.mean_grey, record.render_mean_grey);
     }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -101,6 +102,12 @@ class ClosedLoop {
   std::string Wiring() const;
   const std::string& variant() const { return variant_; }
 
+  /// Called with every camera frame after the estimator's update (estimator runs only): the
+  /// frame, the front end's detections and the estimator. For `dve run --video`.
+  using FrameObserver =
+      std::function<void(const RgbdFrame&, const FeatureList& detections, const Estimator&)>;
+  void ObserveFrames(FrameObserver observer) { frame_observer_ = std::move(observer); }
+
   /// One physics tick through stages 1-4.
   void Step();
   /// Steps until the scenario's duration.
@@ -150,6 +157,7 @@ class ClosedLoop {
   Schedule imu_schedule_;
   Schedule camera_schedule_;
   std::vector<FrameRecord> frames_;
+  FrameObserver frame_observer_;
   // Hand-held runs.
   std::optional<HandheldPath> path_;
 

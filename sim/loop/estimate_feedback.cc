@@ -43,10 +43,11 @@ void EstimateFeedback::Start(const TruthState& truth) {
 EstimatorUpdateReport EstimateFeedback::AddRgbd(const RgbdFrame& frame, double* front_end_s,
                                                 double* filter_s) {
   auto start = std::chrono::steady_clock::now();
-  const FeatureList features = front_end_.Detect(frame);
+  last_detections_ = front_end_.Detect(frame);
   *front_end_s = SecondsSince(start);
   start = std::chrono::steady_clock::now();
-  EstimatorUpdateReport report = estimator_.AddFeatures(frame.t, features, frame.intrinsics, front_end_.Search());
+  EstimatorUpdateReport report =
+      estimator_.AddFeatures(frame.t, last_detections_, frame.intrinsics, front_end_.Search());
   *filter_s = SecondsSince(start);
   return report;
 }

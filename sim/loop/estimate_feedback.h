@@ -32,9 +32,12 @@ class EstimateFeedback : public StateFeedback {
 
   const Estimator& estimator() const { return estimator_; }
   const FrontEndReport& last_front_end_report() const { return front_end_.last_report(); }
+  /// The detections of the last frame.
+  const FeatureList& last_detections() const { return last_detections_; }
 
  private:
   EstimatorConfig config_;
+  FeatureList last_detections_;
   FeatureFrontEnd front_end_;
   Estimator estimator_;
 };

@@ -21,6 +21,7 @@ dve_test(features_commands_test features_commands_test.cc LABELS component)
 target_compile_definitions(features_commands_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(features_commands_test dve)
 dve_test(estimator_flight_regression_test estimator_flight_regression_test.cc
-         LIBS dve_scenario dve_test_utilities nlohmann_json::nlohmann_json LABELS scenario)
+         LIBS dve_scenario dve_test_utilities nlohmann_json::nlohmann_json opencv_core
+              opencv_videoio LABELS scenario)
 target_compile_definitions(estimator_flight_regression_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(estimator_flight_regression_test dve)

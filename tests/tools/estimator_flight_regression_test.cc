@@ -2,8 +2,9 @@
 // estimate through `dve run`, shortened and at reduced resolution so it costs seconds. It checks
 // that the run completes, writes its outputs, and that the exit code is the verdict of the
 // scenario's criteria (0 when every printed criterion passes, else 1).
-// NOT YET the regression the issue asks for: at the time of writing the estimator misses the
-// drift criterion on this run (see the helper's report), so asserting exit 0 would fail.
+// NOT YET the regression the issue asks for: the estimator still misses the drift criterion on
+// this run (measured: tracking 0.119 m RMS, ATE 0.057 m, final drift 1.511 % against 1.5 %), so
+// asserting exit 0 would fail. It also writes and reads back the --video MP4.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -11,6 +12,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include <opencv2/videoio.hpp>
 
 #include "sim/scenario/scenario_yaml.h"
 #include "tests/test_utilities/run_dve.h"
@@ -37,7 +40,7 @@ TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCr
   const std::string out = ::testing::TempDir() + "estimator_flight_ci";
   std::filesystem::remove_all(out);
   const std::string scenario = WriteTemporaryFile("lowlight_ci.yaml", ScenarioToYaml(Reduced()));
-  const auto result = RunDve("run " + scenario + " --out " + out);
+  const auto result = RunDve("run " + scenario + " --video --out " + out);
   const bool any_failed = result.output.find("FAIL ") != std::string::npos;
   EXPECT_EQ(result.exit_code, any_failed ? 1 : 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("estimator_fed_flight"));
@@ -55,6 +58,20 @@ TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCr
   const nlohmann::json metrics = nlohmann::json::parse(metrics_file);
   EXPECT_EQ(metrics["camera_frames"].get<int>(), 141);  // 10 Hz over 14 s, t = 0 included
   EXPECT_EQ(metrics["pass_criteria"].size(), 4u);
+
+  // The video: one frame per camera frame after the start, colour beside depth.
+  EXPECT_THAT(result.output, HasSubstr("video: " + out + "/onboard.mp4 (140 frames)"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/onboard.partial.mp4"));
+  cv::VideoCapture video(out + "/onboard.mp4");
+  ASSERT_TRUE(video.isOpened());
+  cv::Mat frame;
+  int frames = 0;
+  while (video.read(frame)) {
+    EXPECT_EQ(frame.cols, 2 * 320);
+    EXPECT_EQ(frame.rows, 240);
+    ++frames;
+  }
+  EXPECT_EQ(frames, 140);
 }
 
 }  // namespace

@@ -8,10 +8,12 @@
 
 #include "sim/loop/closed_loop.h"
 #include "sim/render/egl_context.h"
+#include "sim/render/renderer.h"
 #include "sim/loop/pass_criteria.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/dve/commands.h"
 #include "tools/dve/run_output.h"
+#include "tools/dve/run_video.h"
 
 namespace dve::cli {
 namespace {
@@ -23,6 +25,7 @@ struct RunOptions {
   std::uint64_t seed = 0;
   bool seed_given = false;
   std::string out;
+  bool video = false;
 };
 
 int Run(const RunOptions& options) {
@@ -55,6 +58,24 @@ int Run(const RunOptions& options) {
     return kExitBadInput;
   }
   std::cout << loop->Wiring() << std::flush;
+  std::unique_ptr<RunVideo> video;
+  if (options.video) {
+    if (loop->estimator() == nullptr) {
+      std::cerr << "dve run: --video needs an estimator run (control.feedback: estimate)\n";
+      return kExitBadInput;
+    }
+    try {
+      video = std::make_unique<RunVideo>(out + "/onboard.mp4", scenario.rates.camera_hz,
+                                         IntrinsicsFor(scenario.render));
+    } catch (const VideoError& e) {
+      std::cerr << "dve run: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    loop->ObserveFrames([&video](const RgbdFrame& frame, const FeatureList& detections,
+                                 const Estimator& estimator) {
+      video->Add(frame, detections, estimator);
+    });
+  }
 
   const auto start = std::chrono::steady_clock::now();
   loop->Run();
@@ -105,6 +126,10 @@ int Run(const RunOptions& options) {
                 c.measured.c_str(), c.limit.c_str());
     passed = passed && c.passed;
   }
+  if (video) {
+    const int frames = video->Finish();
+    std::printf("video: %s/onboard.mp4 (%d frames)\n", out.c_str(), frames);
+  }
   std::printf("run directory: %s\n", out.c_str());
   return passed ? kExitSuccess : kExitCriteriaFailed;
 }
@@ -121,6 +146,9 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
       ->each([options](const std::string&) { options->seed_given = true; });
   command->add_option("--out", options->out,
                       "Run directory (default runs/<scenario name>_seed<seed>)");
+  command->add_flag("--video", options->video,
+                    "Also write onboard.mp4: the onboard view with features by modality beside "
+                    "the colour-mapped depth");
   command->callback([options, &exit_code] { exit_code = Run(*options); });
 }
 
