@@ -61,12 +61,19 @@ struct FilterFeatureConfig {
   double search_max_radius_px = 80.0;  ///< ... and at most this radius [px]
   int max_hamming_distance = 80;       ///< a match needs at most this many differing bits of 256
   double gate_chi2 = 9.21;             ///< innovation gate: chi-square, 2 DoF, 99 %
+  /// Huber weighting of pixel updates: an innovation beyond this many sigmas (Mahalanobis)
+  /// inflates the pixel variance by its excess, sqrt(chi2) / huber_sigma; 0 disables.
+  double huber_sigma = 2.0;
   int max_misses = 3;                  ///< frames in a row without a used match before a drop
   double min_spacing_px = 15.0;        ///< a new feature keeps this distance to tracked ones [px]
   double image_margin_px = 2.0;        ///< predicted pixels this close to the border are lost
   /// Guided matching tracks features the depth map selected by their depth shape instead of the
   /// descriptor (feature_search.h).
   bool track_depth_by_shape = true;
+  /// Match every frame against the descriptor (and depth shape) of the feature's first
+  /// observation rather than the last match's: the reference then cannot creep along an edge
+  /// by a pixel per frame.
+  bool keep_first_descriptor = true;
   double bearing_random_walk = 0.0;    ///< extra bearing process noise [rad/sqrt(s)]
   double inverse_depth_random_walk = 0.0;  ///< extra inverse-depth process noise [1/m/sqrt(s)]
 
@@ -75,11 +82,13 @@ struct FilterFeatureConfig {
     a.Field("max_features", max_features);
     a.Field("pixel_noise_px", pixel_noise_px);
     a.Field("track_depth_by_shape", track_depth_by_shape);
+    a.Field("keep_first_descriptor", keep_first_descriptor);
     a.Field("search_sigma", search_sigma);
     a.Field("search_min_radius_px", search_min_radius_px);
     a.Field("search_max_radius_px", search_max_radius_px);
     a.Field("max_hamming_distance", max_hamming_distance);
     a.Field("gate_chi2", gate_chi2);
+    a.Field("huber_sigma", huber_sigma);
     a.Field("max_misses", max_misses);
     a.Field("min_spacing_px", min_spacing_px);
     a.Field("image_margin_px", image_margin_px);

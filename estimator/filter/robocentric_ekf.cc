@@ -118,14 +118,25 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
       continue;
     }
     if (detection_index >= 0) taken[detection_index] = true;
-    ApplyPixelUpdate(i, prediction, match->uv_px, state_, update_workspace_);
+    // Huber: beyond huber_sigma standard deviations the pixel noise grows with the innovation,
+    // so a match that is only roughly right cannot pull the state as hard as a good one.
+    const double huber2 = fc.huber_sigma * fc.huber_sigma;
+    if (fc.huber_sigma > 0.0 && chi2 > huber2) {
+      const FeaturePrediction robust =
+          PredictFeature(state_, i, intrinsics, pixel_var * std::sqrt(chi2 / huber2));
+      ApplyPixelUpdate(i, robust, match->uv_px, state_, update_workspace_);
+    } else {
+      ApplyPixelUpdate(i, prediction, match->uv_px, state_, update_workspace_);
+    }
     ++report.used[modality];
     chi2_sum += chi2;
     UpdateDepth(i, match->depth_m, intrinsics, report);
     slot.misses = 0;
-    slot.descriptor = match->descriptor;
-    slot.descriptor_angle_rad = match->angle_rad;
-    slot.depth_template = match->depth_template;
+    if (!fc.keep_first_descriptor) {
+      slot.descriptor = match->descriptor;
+      slot.descriptor_angle_rad = match->angle_rad;
+      slot.depth_template = match->depth_template;
+    }
   }
   Eigen::MatrixXd& P = state_.covariance;
   P = 0.5 * (P + P.transpose()).eval();

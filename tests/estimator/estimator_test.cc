@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "estimator/core/so3.h"
+#include "estimator/filter/bearing.h"
 #include "estimator/filter/update.h"
 #include "sim/random/random_stream.h"
 #include "tests/test_utilities/finite_difference.h"
@@ -202,6 +203,60 @@ TEST(EstimatorTest, DropsAFeatureAfterRepeatedMisses) {
   }
   // Its covariance rows are cleared with it.
   EXPECT_EQ(estimator.filter().state().covariance.bottomRows(75).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// One feature initialised at (100, 200), then seen `offset` px to the right in the next frame;
+// returns the tracked slot after that update. No IMU: the state is held between the frames.
+filter::FeatureSlot TrackOnce(const FilterConfig& config, double offset, Descriptor256 second) {
+  Estimator estimator(config);
+  StateEstimate start;
+  start.covariance = NavMatrix::Identity() * 1e-4;
+  estimator.InitializeFromState(start);
+  const CameraIntrinsics k;
+  Feature f;
+  f.uv_px = {100.0, 200.0};
+  estimator.AddFeatures(0, {f}, k);
+  f.uv_px.x() += offset;
+  f.descriptor = second;
+  const EstimatorUpdateReport r = estimator.AddFeatures(100'000'000, {f}, k);
+  EXPECT_EQ(r.frame.used.Total(), 1);
+  for (const filter::FeatureSlot& slot : estimator.filter().state().slots) {
+    if (slot.active) return slot;
+  }
+  ADD_FAILURE() << "no tracked feature";
+  return {};
+}
+
+double TrackedU(const filter::FeatureSlot& slot) {
+  return filter::ProjectBearing(CameraIntrinsics{}, slot.x[0], slot.x[1]).uv_px.x();
+}
+
+TEST(EstimatorTest, HuberWeightingPullsLessOnLargeInnovations) {
+  // Innovation sigma: sqrt(1 px^2 of the new bearing + 1 px^2 of the pixel) = 1.41 px.
+  FilterConfig plain;
+  plain.features.huber_sigma = 0.0;
+  FilterConfig huber;
+  huber.features.huber_sigma = 2.0;
+  // (Equal variances to 1e-3 px^2 here, off the image centre; hence the 0.01 px tolerances.)
+  // 1 px (0.7 sigma): no weighting, the same update; the bearing moves halfway.
+  const double small = TrackedU(TrackOnce(plain, 1.0, {}));
+  EXPECT_NEAR(small, 100.5, 0.01);
+  EXPECT_NEAR(TrackedU(TrackOnce(huber, 1.0, {})), small, 1e-9);
+  // 4 px (2.8 sigma, inside the gate): Huber inflates the pixel variance by 2.83 / 2, so the
+  // bearing moves 4 / (1 + 1.41) px instead of 2.
+  EXPECT_NEAR(TrackedU(TrackOnce(plain, 4.0, {})), 102.0, 0.01);
+  const double r = std::sqrt(8.0) / 2.0;  // sqrt(chi2) / huber_sigma
+  EXPECT_NEAR(TrackedU(TrackOnce(huber, 4.0, {})), 100.0 + 4.0 / (1.0 + r), 0.01);
+}
+
+TEST(EstimatorTest, KeepsTheFirstDescriptorUnlessAskedOtherwise) {
+  Descriptor256 second;
+  second.set(3).set(70).set(200);  // 3 bits from the first (all zero): still a match
+  FilterConfig keep;
+  EXPECT_EQ(TrackOnce(keep, 0.5, second).descriptor, Descriptor256{});
+  FilterConfig follow;
+  follow.features.keep_first_descriptor = false;
+  EXPECT_EQ(TrackOnce(follow, 0.5, second).descriptor, second);
 }
 
 }  // namespace
