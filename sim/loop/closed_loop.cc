@@ -255,6 +255,9 @@ void ClosedLoop::SenseAndEstimate() {
     record.update = estimate_feedback_->AddRgbd(frame, &front_end_s, &filter_s);
     record.mean_grey = sensors_->last_mean_grey();
     record.render_mean_grey = sensors_->last_render_mean_grey();
+    record.audit = track_audit_.Update(estimate_feedback_->estimator().filter().state().slots,
+                                       frame.intrinsics, sensors_->last_true_depth(),
+                                       sensors_->CameraPose());
     timing_.render_s += render_s;
     timing_.sensors_s += models_s;
     timing_.front_end_s += front_end_s;
@@ -266,7 +269,8 @@ void ClosedLoop::SenseAndEstimate() {
                       estimate_feedback_->estimator());
     }
     if (recorder_) {
-      recorder_->RecordFrame(record.update.frame, record.mean_grey, record.render_mean_grey);
+      recorder_->RecordFrame(record.update.frame, record.mean_grey, record.render_mean_grey,
+                             record.audit);
     }
   }
 }

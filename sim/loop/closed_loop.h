@@ -15,6 +15,7 @@
 #include "sim/loop/clock.h"
 #include "sim/loop/loop_summary.h"
 #include "sim/loop/run_recorder.h"
+#include "sim/loop/track_audit.h"
 #include "sim/physics/plant.h"
 #include "sim/scenario/scenario_config.h"
 
@@ -60,6 +61,7 @@ struct FrameRecord {
   EstimatorUpdateReport update;   ///< detected / matched / gated / used by modality
   double mean_grey = 0.0;         ///< mean grey of the image the estimator saw [8-bit DN]
   double render_mean_grey = 0.0;  ///< mean grey of the render before the camera model [DN]
+  TrackAuditStats audit;          ///< tracked features against their true landmarks
 };
 
 /// The closed loop: one ordered step per physics tick (DESIGN.md "The closed loop").
@@ -158,6 +160,7 @@ class ClosedLoop {
   Schedule camera_schedule_;
   std::vector<FrameRecord> frames_;
   FrameObserver frame_observer_;
+  TrackAudit track_audit_;
   // Hand-held runs.
   std::optional<HandheldPath> path_;
 

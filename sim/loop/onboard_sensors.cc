@@ -56,6 +56,7 @@ RgbdFrame OnboardSensors::CaptureRgbd(double* render_s, double* models_s) {
   depth_model_.Apply(rendered.depth, rendered.intrinsics, depth_stream_, frame.depth, nullptr);
   if (models_s) *models_s = SecondsSince(start);
   last_render_mean_grey_ = MeanGrey(rendered.color);
+  rendered.depth.copyTo(last_true_depth_);
   last_mean_grey_ = MeanGrey(frame.color);
   return frame;
 }

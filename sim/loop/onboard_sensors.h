@@ -36,6 +36,9 @@ class OnboardSensors {
   double last_mean_grey() const { return last_mean_grey_; }
   /// Mean grey level of the last render, before the camera model [8-bit DN].
   double last_render_mean_grey() const { return last_render_mean_grey_; }
+  /// Planar depth of the last render, before the D435 model [m] (0 where none): the truth the
+  /// track audit ties landmarks to.
+  const cv::Mat& last_true_depth() const { return last_true_depth_; }
   /// Pose of the colour camera's optical frame C in W.
   Eigen::Isometry3d CameraPose() const;
 
@@ -52,6 +55,7 @@ class OnboardSensors {
   CameraImage camera_image_;  // buffers reused between frames
   double last_mean_grey_ = 0.0;
   double last_render_mean_grey_ = 0.0;
+  cv::Mat last_true_depth_;
 };
 
 }  // namespace dve

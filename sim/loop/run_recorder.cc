@@ -109,20 +109,23 @@ void RunRecorder::RecordEstimate(const StateEstimate& x) {
 }
 
 void RunRecorder::RecordFrame(const filter::FrameReport& r, double mean_grey,
-                              double render_mean_grey) {
+                              double render_mean_grey, const TrackAuditStats& audit) {
   std::FILE* csv =
       Open(frames_csv_, "frames.csv",
            "t_s,detected_visual,detected_depth,detected_multimodal,matched_visual,"
            "matched_depth,matched_multimodal,gated_visual,gated_depth,gated_multimodal,"
            "used_visual,used_depth,used_multimodal,initialised_visual,initialised_depth,"
-           "initialised_multimodal,tracked,mean_grey,render_mean_grey\n")
+           "initialised_multimodal,tracked,mean_grey,render_mean_grey,depth_used,depth_gated,"
+           "audited,audit_off_3px,audit_median_px,audit_max_px\n")
           .handle;
   std::fputs(Seconds(r.t).c_str(), csv);
   for (const filter::ModalityCounts* c : {&r.detected, &r.matched, &r.gated, &r.used,
                                           &r.initialised}) {
     std::fprintf(csv, ",%d,%d,%d", c->counts[0], c->counts[1], c->counts[2]);
   }
-  std::fprintf(csv, ",%d,%.4f,%.4f\n", r.tracked_after, mean_grey, render_mean_grey);
+  std::fprintf(csv, ",%d,%.4f,%.4f,%d,%d,%d,%d,%.3f,%.3f\n", r.tracked_after, mean_grey,
+               render_mean_grey, r.depth_used, r.depth_gated, audit.audited, audit.off,
+               audit.median_px, audit.max_px);
 }
 
 void RunRecorder::RecordFlight(TimeNs t, const FlightReferencePoint& reference,

@@ -11,6 +11,7 @@
 #include "sim/control/flight_reference.h"
 #include "sim/control/position_controller.h"
 #include "sim/loop/loop_summary.h"
+#include "sim/loop/track_audit.h"
 #include "sim/physics/truth_state.h"
 
 namespace dve {
@@ -46,9 +47,10 @@ class RunRecorder {
                     const AttitudeCommand& command, const PositionControllerTrace& trace,
                     const Eigen::VectorXd& rotor_thrusts_N);
   void RecordEstimate(const StateEstimate& estimate);
-  /// One camera frame: the filter's report and the mean grey levels [8-bit DN].
-  void RecordFrame(const filter::FrameReport& report, double mean_grey,
-                   double render_mean_grey);
+  /// One camera frame: the filter's report, the mean grey levels [8-bit DN] and the track
+  /// audit (sim/loop/track_audit.h).
+  void RecordFrame(const filter::FrameReport& report, double mean_grey, double render_mean_grey,
+                   const TrackAuditStats& audit);
   /// Flushes every open file, so they can be read while the recorder lives.
   void Flush();
   /// Writes report.json; `variant` names the loop, `wiring` is what it printed at start.

@@ -117,6 +117,17 @@ int Run(const RunOptions& options) {
                               s.divergence_reason).c_str()
                            : "no divergence");
   }
+  if (loop->estimator() != nullptr) {
+    // The track audit (frames.csv): tracked features against their true landmarks.
+    long audited = 0, off = 0;
+    for (const FrameRecord& f : loop->frames()) {
+      audited += f.audit.audited;
+      off += f.audit.off;
+    }
+    std::printf("tracks: %ld feature-frames audited against the true landmarks, %.1f %% more "
+                "than 3 px off\n",
+                audited, audited > 0 ? 100.0 * static_cast<double>(off) / audited : 0.0);
+  }
   const std::vector<CriterionResult> criteria =
       CheckPassCriteria(scenario, s, score ? &score->criteria : nullptr);
   if (score) WriteRunOutput(scenario, *loop, *score, criteria, out);
