@@ -1,10 +1,10 @@
-// CI run of the paper's flight: the default scenario (rectangle_flight_lowlight) flown on the
-// estimate through `dve run`, shortened and at reduced resolution so it costs seconds. It checks
-// that the run completes, writes its outputs, and that the exit code is the verdict of the
-// scenario's criteria (0 when every printed criterion passes, else 1).
-// NOT YET the regression the issue asks for: the estimator still misses the drift criterion on
-// this run (measured: tracking 0.119 m RMS, ATE 0.057 m, final drift 1.511 % against 1.5 %), so
-// asserting exit 0 would fail. It also writes and reads back the --video MP4.
+// CI runs of the paper's flight, the default scenario (rectangle_flight_lowlight) flown on the
+// estimate through `dve run`:
+//  - as it stands (60 s, 640 x 480, seed 1), which must pass every criterion of the scenario:
+//    the regression that fails CI when the estimator gets worse;
+//  - shortened and at reduced resolution, which checks the outputs and the --video MP4 and that
+//    the exit code is the verdict of the printed criteria (its 14 s are too short for the drift
+//    criterion, measured 1.61 % against 1.5 %, so this one is expected to fail them).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -34,6 +34,17 @@ Scenario Reduced() {
   s.render.height_px = 240;
   s.duration_s = 14.0;
   return s;
+}
+
+TEST(EstimatorFlightRegressionTest, DefaultScenarioPassesEveryCriterion) {
+  const std::string out = ::testing::TempDir() + "estimator_flight_default";
+  std::filesystem::remove_all(out);
+  const auto result = RunDve("run scenarios/rectangle_flight_lowlight.yaml --out " + out);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  for (const char* criterion : {"ate_rmse_max_m", "final_drift_max_percent",
+                                "tracking_rms_max_m", "no_divergence"}) {
+    EXPECT_THAT(result.output, HasSubstr(std::string("PASS ") + criterion + ":")) << criterion;
+  }
 }
 
 TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCriteria) {
