@@ -1,11 +1,19 @@
 // dve: the dve-harness command line. Exit codes: 0 success, 1 a run failed its pass criteria,
 // 2 bad usage or bad input.
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 
 #include "tools/dve/commands.h"
 
 int main(int argc, char** argv) {
+  // Frames, score maps and descriptor scratch are allocated and freed every camera frame. They
+  // are larger than glibc's default mmap threshold, so each one would be mapped and unmapped
+  // again with the page faults of fresh memory. Keeping them on the heap costs nothing to a
+  // long-running process.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   using namespace dve::cli;
   CLI::App app("dve-harness: simulation-in-the-loop testing of navigation in degraded visual "
                "environments",
