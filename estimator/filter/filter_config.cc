@@ -49,6 +49,7 @@ void FilterDepthConfig::Validate() const {
   }
   RequirePositive("subpixel_px", subpixel_px);
   RequirePositive("baseline_m", baseline_m);
+  RequirePositive("focal_px", focal_px);
   RequirePositive("prior_inverse_depth", prior_inverse_depth);
   RequirePositive("prior_inverse_depth_sigma", prior_inverse_depth_sigma);
   RequireAtLeast("median_max_relative_sigma", median_max_relative_sigma, 0.0);

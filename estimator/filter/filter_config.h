@@ -100,13 +100,15 @@ struct FilterFeatureConfig {
 
 /// Inverse-depth initialisation: from the registered D435 depth where it is valid, otherwise
 /// from a prior. The D435 depth noise sigma_z = z^2 s / (f B) makes the inverse-depth noise
-/// s / (f B) independent of z (research notes, section 4.1); f is the colour camera's fx, the
-/// depth image being registered to it.
+/// s / (f B) independent of z (research notes, section 4.1). f is the focal length of the
+/// depth imager, in whose pixels the disparity error s is counted (registration to the colour
+/// image does not change it).
 struct FilterDepthConfig {
   double min_depth_m = 0.2;              ///< depths below are treated as missing [m]
   double max_depth_m = 6.0;              ///< depths above are treated as missing [m]
   double subpixel_px = 0.08;             ///< D435 disparity noise s [px]
   double baseline_m = 0.05;              ///< D435 stereo baseline B [m]
+  double focal_px = 384.2;               ///< D435 depth imager focal length f at 640 x 480 [px]
   double prior_inverse_depth = 0.5;      ///< rho without depth [1/m] (ROVIO: d0 = 2 m)
   double prior_inverse_depth_sigma = 0.35;  ///< its sigma [1/m] (ROVIO: relative variance 0.5)
   /// Without depth, use the median rho of the tracked features whose sigma_rho / rho is below
@@ -129,6 +131,7 @@ struct FilterDepthConfig {
     a.Field("max_depth_m", max_depth_m);
     a.Field("subpixel_px", subpixel_px);
     a.Field("baseline_m", baseline_m);
+    a.Field("focal_px", focal_px);
     a.Field("prior_inverse_depth", prior_inverse_depth);
     a.Field("prior_inverse_depth_sigma", prior_inverse_depth_sigma);
     a.Field("median_max_relative_sigma", median_max_relative_sigma);

@@ -130,7 +130,7 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
     }
     ++report.used[modality];
     chi2_sum += chi2;
-    UpdateDepth(i, match->depth_m, intrinsics, report);
+    UpdateDepth(i, match->depth_m, report);
     slot.misses = 0;
     if (!fc.keep_first_descriptor) {
       slot.descriptor = match->descriptor;
@@ -160,15 +160,14 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   return report;
 }
 
-void RobocentricEkf::UpdateDepth(int slot_index, double depth_m,
-                                 const CameraIntrinsics& intrinsics, FrameReport& report) {
+void RobocentricEkf::UpdateDepth(int slot_index, double depth_m, FrameReport& report) {
   const FilterDepthConfig& dc = config_.depth;
   if (!dc.update || !(depth_m >= dc.min_depth_m && depth_m <= dc.max_depth_m)) return;
   const DepthPrediction prediction = PredictDepth(state_.slots[slot_index]);
   if (!(prediction.z_m > 0.0)) return;
   // D435: sigma_z = z^2 s / (f B), at the measured depth.
   const double sigma =
-      depth_m * depth_m * dc.subpixel_px / (intrinsics.fx * dc.baseline_m) + dc.update_extra_sigma_m;
+      depth_m * depth_m * dc.subpixel_px / (dc.focal_px * dc.baseline_m) + dc.update_extra_sigma_m;
   const double chi2 =
       ApplySlotScalarUpdate(slot_index, prediction.d_feature, depth_m - prediction.z_m,
                             sigma * sigma, dc.update_gate_chi2, state_, update_workspace_);
@@ -243,7 +242,7 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
     if (has_depth) {
       // rho = 1 / distance = mu_z / z; D435: sigma_z = z^2 s / (f B), so sigma_rho = mu_z s / (f B).
       rho = mu_z / d.depth_m;
-      rho_sigma = mu_z * dc.subpixel_px / (intrinsics.fx * dc.baseline_m);
+      rho_sigma = mu_z * dc.subpixel_px / (dc.focal_px * dc.baseline_m);
     } else {
       rho = prior_rho;
       rho_sigma = prior_rho_sigma;

@@ -176,10 +176,11 @@ TEST(EstimatorTest, RgbdFramesGoThroughTheFrontEnd) {
   EXPECT_EQ(report.frame.initialised[FeatureModality::kDepth], 1);
   EXPECT_EQ(report.frame.depth_initialised, 1);
   EXPECT_EQ(report.frame.tracked_after, 1);
-  // rho = 1 / 2 m on the optical axis, with the D435 inverse-depth sigma s / (f B).
+  // rho = 1 / 2 m on the optical axis, with the D435 inverse-depth sigma s / (f B), f the depth
+  // imager's focal length (384.2 px), not the colour camera's.
   const filter::FilterState& state = estimator.filter().state();
   EXPECT_DOUBLE_EQ(state.slots[0].x[2], 0.5);
-  const double sigma_rho = 0.08 / (frame.intrinsics.fx * 0.05);
+  const double sigma_rho = 0.08 / (384.2 * 0.05);
   EXPECT_NEAR(state.covariance(filter::FeatureIndex(0) + 2, filter::FeatureIndex(0) + 2),
               sigma_rho * sigma_rho, 1e-15);
 }

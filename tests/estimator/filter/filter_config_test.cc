@@ -96,6 +96,8 @@ TEST(FilterConfigTest, Depth) {
                 "depth.median_max_relative_sigma: must be >= 0, got -0.1");
   ExpectMessage([](FilterConfig& c) { c.features.huber_sigma = -1.0; },
                 "features.huber_sigma: must be >= 0, got -1");
+  ExpectMessage([](FilterConfig& c) { c.depth.focal_px = 0.0; },
+                "depth.focal_px: must be > 0, got 0");
   ExpectMessage([](FilterConfig& c) { c.depth.update_extra_sigma_m = -0.1; },
                 "depth.update_extra_sigma_m: must be >= 0, got -0.1");
   ExpectMessage([](FilterConfig& c) { c.depth.update_gate_chi2 = 0; },
@@ -160,7 +162,7 @@ TEST(FilterConfigTest, SerializeNamesEveryFieldOnce) {
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
   // gravity + imu_noise 4 + extrinsics 4 + features 12 + depth 7 + init 9 + health 4.
-  EXPECT_EQ(collector.keys.size(), 47u);
+  EXPECT_EQ(collector.keys.size(), 48u);
   EXPECT_THAT(collector.keys, ::testing::Contains("features.gate_chi2"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.median_max_relative_sigma"));
 }
