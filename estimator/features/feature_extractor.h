@@ -41,12 +41,15 @@ class FeatureExtractor : public FeatureSearch {
   FeatureList DescribeAt(const RgbdFrame& frame, const std::vector<Eigen::Vector2d>& uv_px);
 
   /// Guided matching in the frame of the last Extract or DescribeAt: the window's pixels on a
-  /// grid of match.search_grid_step_px, then the 1-px neighbours of the best, all described with
-  /// query.angle_rad. The smallest distance wins, the pixel nearest the window centre breaks a
-  /// tie. No match when the query has fewer than match.search_min_bits bits set, or when a grid
-  /// pixel farther than match.search_exclusion_px from the winner comes within
-  /// match.search_ratio of its distance (an ambiguous window). The match's modality is left at
-  /// its default (the caller knows the tracked one).
+  /// grid of match.search_grid_step_px, then the 1-px neighbours of the best. The cost is the
+  /// Hamming distance to the query's descriptor, each candidate described with query.angle_rad;
+  /// or, when the query asks for its depth shape or its descriptor has fewer than
+  /// match.search_min_bits bits set, the depth-template difference (feature.h). The smallest
+  /// cost wins; the pixel nearest the window centre breaks a tie. No match above the cost limit
+  /// (query.max_distance or match.template_max_cost_m), or when a grid pixel farther than
+  /// match.search_exclusion_px from the winner comes within match.search_ratio of its cost (an
+  /// ambiguous window). The match's modality is left at its default (the caller knows the
+  /// tracked one).
   std::optional<Feature> Search(const SearchQuery& query) override;
 
   const FeaturesConfig& config() const { return config_; }

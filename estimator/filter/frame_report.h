@@ -16,9 +16,10 @@ struct ModalityCounts {
   int Total() const { return counts[0] + counts[1] + counts[2]; }
 };
 
-/// What one camera update did. A detection is `matched` when a tracked feature found it in its
-/// search window, `gated` when the match then failed the chi-square test, `used` when it
-/// updated the state. Modality is the detection's.
+/// What one camera update did. A tracked feature is `matched` when its search window held a
+/// match, `gated` when the match then failed the chi-square test, `used` when it updated the
+/// state. Modality is the detection's when matching among detections, the tracked feature's
+/// with guided matching (feature_search.h).
 struct FrameReport {
   TimeNs t = 0;                   ///< frame time [ns]
   ModalityCounts detected;        ///< detections handed in by the front end
