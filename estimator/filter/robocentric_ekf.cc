@@ -95,10 +95,11 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
     std::optional<Feature> match;
     FeatureModality modality = slot.modality;
     int detection_index = -1;
+    const SearchQuery query = MakeSearchQuery(prediction, slot, fc);
     if (search != nullptr) {
-      match = search->Search(MakeSearchQuery(prediction, slot, fc));
+      match = search->Search(query);
     } else {
-      const int j = SearchDetection(prediction, slot.descriptor, detections, taken, fc);
+      const int j = SearchDetection(query, detections, taken);
       if (j >= 0) {
         detection_index = j;
         match = detections[j];

@@ -28,22 +28,13 @@ double InnovationChi2(const FeaturePrediction& prediction, const Eigen::Vector2d
   return y.dot(prediction.S.ldlt().solve(y));
 }
 
-int SearchDetection(const FeaturePrediction& prediction, const Descriptor256& descriptor,
-                    const FeatureList& detections, const std::vector<bool>& taken,
-                    const FilterFeatureConfig& config) {
-  const Eigen::Matrix2d S_inv = prediction.S.inverse();
-  const double window_chi2 = config.search_sigma * config.search_sigma;
-  const double min_r2 = config.search_min_radius_px * config.search_min_radius_px;
-  const double max_r2 = config.search_max_radius_px * config.search_max_radius_px;
+int SearchDetection(const SearchQuery& query, const FeatureList& detections,
+                    const std::vector<bool>& taken) {
   int best = -1;
-  int best_distance = config.max_hamming_distance + 1;
+  int best_distance = query.max_distance + 1;
   for (std::size_t j = 0; j < detections.size(); ++j) {
-    if (taken[j]) continue;
-    const Eigen::Vector2d y = detections[j].uv_px - prediction.uv_px;
-    const double r2 = y.squaredNorm();
-    if (r2 > max_r2) continue;
-    if (r2 > min_r2 && y.dot(S_inv * y) > window_chi2) continue;
-    const int distance = HammingDistance(descriptor, detections[j].descriptor);
+    if (taken[j] || !query.Contains(detections[j].uv_px)) continue;
+    const int distance = HammingDistance(query.descriptor, detections[j].descriptor);
     if (distance < best_distance) {
       best_distance = distance;
       best = static_cast<int>(j);

@@ -24,18 +24,17 @@ struct FeaturePrediction {
 FeaturePrediction PredictFeature(const FilterState& state, int slot,
                                  const CameraIntrinsics& intrinsics, double pixel_var);
 
-/// Index of the best unused detection inside the search window of `prediction`: within
-/// `search_sigma` in the Mahalanobis distance of S (but at least search_min_radius_px and at
-/// most search_max_radius_px away), smallest Hamming distance, at most max_hamming_distance;
-/// the lower index wins a tie. -1 if none.
-int SearchDetection(const FeaturePrediction& prediction, const Descriptor256& descriptor,
-                    const FeatureList& detections, const std::vector<bool>& taken,
-                    const FilterFeatureConfig& config);
-
-/// The guided-matching query of a slot: the same window as SearchDetection, the slot's
-/// descriptor and orientation.
+/// The search window of a slot's prediction, with the slot's descriptor, orientation and depth
+/// shape: within `search_sigma` in the Mahalanobis distance of S (but at least
+/// search_min_radius_px and at most search_max_radius_px away), at most max_hamming_distance.
+/// Guided matching hands it to the front end; SearchDetection uses it among detections.
 SearchQuery MakeSearchQuery(const FeaturePrediction& prediction, const FeatureSlot& slot,
                             const FilterFeatureConfig& config);
+
+/// Index of the best unused detection inside the query's window: smallest Hamming distance to
+/// query.descriptor, at most query.max_distance; the lower index wins a tie. -1 if none.
+int SearchDetection(const SearchQuery& query, const FeatureList& detections,
+                    const std::vector<bool>& taken);
 
 /// Squared Mahalanobis distance of an innovation [px] under S.
 double InnovationChi2(const FeaturePrediction& prediction, const Eigen::Vector2d& measured_px);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <memory>
 
 #include "estimator/core/so3.h"
 #include "estimator/filter/bearing.h"
@@ -185,16 +186,23 @@ TEST(EstimatorTest, RgbdFramesGoThroughTheFrontEnd) {
               sigma_rho * sigma_rho, 1e-15);
 }
 
-TEST(EstimatorTest, DropsAFeatureAfterRepeatedMisses) {
-  FilterConfig config;  // max_misses = 3
-  Estimator estimator(config);
+// An estimator started at rest with a small covariance that has taken one feature at
+// (100, 200) from a frame at t = 0.
+std::unique_ptr<Estimator> TrackingOneFeature(const FilterConfig& config) {
+  auto estimator = std::make_unique<Estimator>(config);
   StateEstimate start;
   start.covariance = NavMatrix::Identity() * 1e-4;
-  estimator.InitializeFromState(start);
-  const CameraIntrinsics k;
+  estimator->InitializeFromState(start);
   Feature f;
   f.uv_px = {100.0, 200.0};
-  estimator.AddFeatures(0, {f}, k);
+  estimator->AddFeatures(0, {f}, CameraIntrinsics{});
+  return estimator;
+}
+
+TEST(EstimatorTest, DropsAFeatureAfterRepeatedMisses) {
+  const std::unique_ptr<Estimator> tracking = TrackingOneFeature(FilterConfig{});  // max_misses 3
+  Estimator& estimator = *tracking;
+  const CameraIntrinsics k;
   ASSERT_EQ(estimator.filter().state().ActiveCount(), 1);
   for (int miss = 1; miss <= 4; ++miss) {
     const EstimatorUpdateReport r = estimator.AddFeatures(miss * 100'000'000, {}, k);
@@ -206,22 +214,17 @@ TEST(EstimatorTest, DropsAFeatureAfterRepeatedMisses) {
   EXPECT_EQ(estimator.filter().state().covariance.bottomRows(75).cwiseAbs().maxCoeff(), 0.0);
 }
 
-// One feature initialised at (100, 200), then seen `offset` px to the right in the next frame;
-// returns the tracked slot after that update. No IMU: the state is held between the frames.
+// The feature of TrackingOneFeature seen `offset` px to the right in the next frame, with
+// descriptor `second`; returns the tracked slot after that update. No IMU: the state is held
+// between the frames.
 filter::FeatureSlot TrackOnce(const FilterConfig& config, double offset, Descriptor256 second) {
-  Estimator estimator(config);
-  StateEstimate start;
-  start.covariance = NavMatrix::Identity() * 1e-4;
-  estimator.InitializeFromState(start);
-  const CameraIntrinsics k;
+  const std::unique_ptr<Estimator> estimator = TrackingOneFeature(config);
   Feature f;
-  f.uv_px = {100.0, 200.0};
-  estimator.AddFeatures(0, {f}, k);
-  f.uv_px.x() += offset;
+  f.uv_px = {100.0 + offset, 200.0};
   f.descriptor = second;
-  const EstimatorUpdateReport r = estimator.AddFeatures(100'000'000, {f}, k);
+  const EstimatorUpdateReport r = estimator->AddFeatures(100'000'000, {f}, CameraIntrinsics{});
   EXPECT_EQ(r.frame.used.Total(), 1);
-  for (const filter::FeatureSlot& slot : estimator.filter().state().slots) {
+  for (const filter::FeatureSlot& slot : estimator->filter().state().slots) {
     if (slot.active) return slot;
   }
   ADD_FAILURE() << "no tracked feature";

@@ -263,13 +263,22 @@ TEST(UpdateJacobianTest, PixelOfStateTouchesOnlyTheBearing) {
   EXPECT_LT((pred.S - (H * H.transpose() + Eigen::Matrix2d::Identity())).norm(), 1e-9);
 }
 
+// A dense, positive definite covariance over the nav state and the first three feature slots
+// (L L^T with L lower triangular, entries 0.05 cos(phase + row_step r + col_step k) plus 0.1 on
+// the diagonal), zero elsewhere.
+MatrixXd SomeCovariance(int dim, double phase, int row_step, int col_step) {
+  MatrixXd L = MatrixXd::Zero(dim, dim);
+  for (int r = 0; r < FeatureIndex(3); ++r) {
+    for (int k = 0; k <= r; ++k) {
+      L(r, k) = 0.05 * std::cos(phase + r * row_step + k * col_step) + 0.1 * (r == k);
+    }
+  }
+  return L * L.transpose();
+}
+
 TEST(UpdateTest, JosephUpdateMatchesTextbookForm) {
   PropagationCase c(0.005);
-  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(c.dim(), c.dim());
-  for (int r = 0; r < FeatureIndex(3); ++r) {
-    for (int k = 0; k <= r; ++k) L(r, k) = 0.05 * std::cos(2.0 + r * 5 + k * 11) + 0.1 * (r == k);
-  }
-  c.state.covariance = L * L.transpose();
+  c.state.covariance = SomeCovariance(c.dim(), 2.0, 5, 11);
   const MatrixXd P0 = c.state.covariance;
   const int slot = 2;
   const double pixel_var = 2.0;
@@ -305,11 +314,7 @@ TEST(UpdateJacobianTest, DepthOfStateTouchesOnlyTheFeature) {
 
 TEST(UpdateTest, ScalarSlotUpdateMatchesTextbookFormAndGates) {
   PropagationCase c(0.005);
-  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(c.dim(), c.dim());
-  for (int r = 0; r < FeatureIndex(3); ++r) {
-    for (int k = 0; k <= r; ++k) L(r, k) = 0.05 * std::cos(1.0 + r * 3 + k * 7) + 0.1 * (r == k);
-  }
-  c.state.covariance = L * L.transpose();
+  c.state.covariance = SomeCovariance(c.dim(), 1.0, 3, 7);
   const MatrixXd P0 = c.state.covariance;
   const int slot = 2;
   const DepthPrediction pred = PredictDepth(c.state.slots[slot]);
