@@ -3,6 +3,7 @@
 add_library(dve_features
   features_config.cc
   visual_score.cc
+  depth_hole_fill.cc
   depth_score.cc
   keypoint_selection.cc
   brand_pattern.cc

@@ -32,7 +32,13 @@ void FeatureExtractor::PrepareFrame(const RgbdFrame& frame) {
   } else {
     gray_ = frame.color;
   }
-  brand_.SetFrame(gray_, frame.depth, frame.intrinsics);
+  if (config_.depth.fill_holes) {
+    FillDepthHoles(frame.depth, config_.depth.fill_min_neighbours, filled_depth_);
+    depth_ = filled_depth_;
+  } else {
+    depth_ = frame.depth;
+  }
+  brand_.SetFrame(gray_, depth_, frame.intrinsics);
 }
 
 FeatureList FeatureExtractor::Extract(const RgbdFrame& frame, FrontEndReport* report,
@@ -42,7 +48,7 @@ FeatureList FeatureExtractor::Extract(const RgbdFrame& frame, FrontEndReport* re
   // A modality with zero weight contributes nothing to C_s, so its map is not computed.
   if (no_score_.size() != gray_.size()) no_score_ = cv::Mat::zeros(gray_.size(), CV_32FC1);
   if (sel.gamma > 0.0) visual_.ScoreMap(gray_, visual_score_);
-  if (sel.gamma < 1.0) ComputeDepthScores(frame.depth, config_.depth, depth_scores_);
+  if (sel.gamma < 1.0) ComputeDepthScores(depth_, config_.depth, depth_scores_);
   const cv::Mat& visual = sel.gamma > 0.0 ? visual_score_ : no_score_;
   const cv::Mat& depth = sel.gamma < 1.0 ? depth_scores_.score : no_score_;
   CombineScoreMaps(visual, depth, sel.gamma, sel.s_sat, combined_score_);
@@ -129,6 +135,15 @@ DepthTemplate FeatureExtractor::TemplateAt(const Eigen::Vector2d& uv_px) const {
   return out;
 }
 
+double FeatureExtractor::TemplateNoiseAllowance(const Eigen::Vector2d& uv_px) const {
+  const cv::Mat& depth = brand_.depth();
+  const int u = static_cast<int>(std::lround(uv_px.x()));
+  const int v = static_cast<int>(std::lround(uv_px.y()));
+  const float z = depth.at<float>(v, u);
+  if (!(z > 0.0f)) return 0.0;
+  return config_.match.template_noise_factor * config_.depth.DepthError(z);
+}
+
 namespace {
 
 // Mean absolute difference over the samples valid in both [m]; +inf with too few of them.
@@ -208,7 +223,9 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
     }
   }
   const Candidate best = candidates[best_of()];
-  if (best.cost > max_cost) return std::nullopt;
+  if (best.cost > max_cost + (by_descriptor ? 0.0 : TemplateNoiseAllowance(best.uv))) {
+    return std::nullopt;
+  }
   // Distinctiveness: the best grid point away from the match must be clearly worse.
   const double exclusion2 = mc.search_exclusion_px * mc.search_exclusion_px;
   double runner_up = std::numeric_limits<double>::infinity();

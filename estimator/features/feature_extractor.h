@@ -5,6 +5,7 @@
 
 #include "estimator/core/measurements.h"
 #include "estimator/features/brand_descriptor.h"
+#include "estimator/features/depth_hole_fill.h"
 #include "estimator/features/depth_score.h"
 #include "estimator/features/feature.h"
 #include "estimator/features/feature_search.h"
@@ -61,6 +62,8 @@ class FeatureExtractor : public FeatureSearch {
   VisualScorer visual_;
   BrandExtractor brand_;
   cv::Mat gray_;
+  cv::Mat filled_depth_;  ///< the frame's depth with its dropouts filled (DepthScoreConfig)
+  cv::Mat depth_;         ///< the depth every step reads: filled_depth_ or the frame's own
   // Per-frame images, kept between frames to reuse their memory.
   cv::Mat visual_score_, combined_score_, no_score_;
   DepthScores depth_scores_;
@@ -72,6 +75,9 @@ class FeatureExtractor : public FeatureSearch {
   };
   /// The depth template at a pixel (feature.h).
   DepthTemplate TemplateAt(const Eigen::Vector2d& uv_px) const;
+  /// What the D435's noise adds to a template difference at a pixel's depth [m]
+  /// (MatchConfig::template_noise_factor); 0 where the pixel has no depth.
+  double TemplateNoiseAllowance(const Eigen::Vector2d& uv_px) const;
   std::vector<SearchCandidate> search_candidates_;
 };
 

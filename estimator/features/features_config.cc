@@ -14,6 +14,7 @@ void VisualScoreConfig::Validate() const {
 }
 
 void DepthScoreConfig::Validate() const {
+  RequireInRange("fill_min_neighbours", fill_min_neighbours, 1, 8);
   if (laplacian_neighbours != 4 && laplacian_neighbours != 8) {
     throw ConfigError("laplacian_neighbours",
                       "must be 4 or 8, got " + FormatValue(laplacian_neighbours));
@@ -68,6 +69,7 @@ void MatchConfig::Validate() const {
   RequireInRange("template_step_px", template_step_px, 1, 8);
   RequirePositive("template_clip_m", template_clip_m);
   RequirePositive("template_max_cost_m", template_max_cost_m);
+  RequireAtLeast("template_noise_factor", template_noise_factor, 0.0);
   RequireInRange("template_min_valid_fraction", template_min_valid_fraction, 0.0, 1.0);
 }
 

@@ -38,8 +38,15 @@ struct VisualScoreConfig {
 
 /// Depth score map D_s (eq. 1): Laplacian of the registered depth minus the summed D435 depth
 /// errors e(z) = z^2 * subpixel / (focal * baseline) of the neighbours used, clipped at 0, then
-/// non-maximum suppression and the 30-60 degree gradient-direction test.
+/// non-maximum suppression and the 30-60 degree gradient-direction test. The dropout filling
+/// before it is an addition to the paper (depth_hole_fill.h); it applies to every use of the
+/// depth image in the front end.
 struct DepthScoreConfig {
+  /// Fill a dropout with the median of its valid neighbours. Without it the D435 model's
+  /// dropouts at occluding edges remove most depth corners beyond 2 m. Off by default: where
+  /// the image has texture, the extra depth features displace better visual ones (README).
+  bool fill_holes = false;
+  int fill_min_neighbours = 3;      ///< a dropout is filled with at least this many valid of 8
   int laplacian_neighbours = 4;     ///< 4 (cross) or 8 (3x3) neighbours in the Laplacian
   double stereo_focal_px = 384.2;   ///< focal length of the D435 depth imager (640x480) [px]
   double stereo_baseline_m = 0.05;  ///< D435 stereo baseline [m]
@@ -50,6 +57,8 @@ struct DepthScoreConfig {
 
   template <class Archive>
   void Serialize(Archive& a) {
+    a.Field("fill_holes", fill_holes);
+    a.Field("fill_min_neighbours", fill_min_neighbours);
     a.Field("laplacian_neighbours", laplacian_neighbours);
     a.Field("stereo_focal_px", stereo_focal_px);
     a.Field("stereo_baseline_m", stereo_baseline_m);
@@ -161,7 +170,12 @@ struct MatchConfig {
   /// template_min_valid_fraction of the samples valid; the same ratio test.
   int template_step_px = 2;            ///< spacing of the template samples [px]
   double template_clip_m = 0.25;       ///< relative depths are clipped to +- this [m]
-  double template_max_cost_m = 0.03;   ///< largest accepted mean absolute difference [m]
+  double template_max_cost_m = 0.03;   ///< largest accepted mean absolute difference [m] ...
+  /// ... plus this many times the D435's sigma_z at the match's depth: two noisy templates
+  /// differ by about 1.1 sigma_z even at the right pixel, so a fixed limit loses every depth
+  /// feature beyond about 2 m. The ratio test still refuses an ambiguous match. 0 by default,
+  /// for the reason fill_holes is off.
+  double template_noise_factor = 0.0;
   double template_min_valid_fraction = 0.6;
 
   template <class Archive>
@@ -176,6 +190,7 @@ struct MatchConfig {
     a.Field("template_step_px", template_step_px);
     a.Field("template_clip_m", template_clip_m);
     a.Field("template_max_cost_m", template_max_cost_m);
+    a.Field("template_noise_factor", template_noise_factor);
     a.Field("template_min_valid_fraction", template_min_valid_fraction);
   }
   void Validate() const;

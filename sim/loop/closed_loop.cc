@@ -15,10 +15,6 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-std::vector<std::string> ModelFiles(const WorldConfig& world) {
-  return {ResolveRepositoryPath(world.model), ResolveRepositoryPath(world.vehicle)};
-}
-
 KinematicState ToKinematicState(const KinematicSample& s) {
   KinematicState k;
   k.p_WB = s.p_WB;
@@ -69,7 +65,7 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, std::string variant, RunRecorde
     : scenario_(scenario),
       variant_(std::move(variant)),
       recorder_(recorder),
-      plant_(Plant::Load(ModelFiles(scenario.world), scenario.rates.physics_period_ns())),
+      plant_(Plant::Load(WorldModelFiles(scenario.world), scenario.rates.physics_period_ns())),
       clock_(scenario.rates.physics_period_ns()),
       control_schedule_("control", scenario.rates.control_period_ns()),
       end_ns_(SecondsToNs(scenario.duration_s)),
@@ -176,7 +172,9 @@ std::string ClosedLoop::Wiring() const {
   out << "  frames: W world z-up, B body x-fwd y-left z-up (MuJoCo body 'vehicle'), "
          "truth at B and at site 'imu'\n";
   out << "  models: ";
-  out << scenario_.world.model << " + " << scenario_.world.vehicle << " ";
+  out << scenario_.world.model << " + ";
+  for (const std::string& prop : scenario_.world.props) out << prop << " + ";
+  out << scenario_.world.vehicle << " ";
   out << "(" << plant_.MassKg() << " kg, " << plant_.RotorCount() << " rotors)\n";
   if (path_) {
     out << "  1. plant      " << r.physics_hz << " Hz  kinematic: body placed on the hand-held "

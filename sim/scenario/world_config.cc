@@ -61,6 +61,9 @@ void LightingConfig::Validate() const {
 void WorldConfig::Validate() const {
   RequireModelFile("model", model);
   RequireModelFile("vehicle", vehicle);
+  for (std::size_t k = 0; k < props.size(); ++k) {
+    RequireModelFile("props[" + std::to_string(k) + "]", props[k]);
+  }
   for (int k = 0; k < 3; ++k) RequireFinite("start_p_WB", start_p_WB[k]);
   RequireInRange("start_yaw_deg", start_yaw_deg, -360.0, 360.0);
   ValidateNested("lighting", lighting);
@@ -78,6 +81,13 @@ void RenderConfig::Validate() const {
                                    FormatValue(far_m));
   }
   RequireInRange("far_m", far_m, near_m, 1e4);
+}
+
+std::vector<std::string> WorldModelFiles(const WorldConfig& world) {
+  std::vector<std::string> files{ResolveRepositoryPath(world.model)};
+  for (const std::string& prop : world.props) files.push_back(ResolveRepositoryPath(prop));
+  files.push_back(ResolveRepositoryPath(world.vehicle));
+  return files;
 }
 
 }  // namespace dve

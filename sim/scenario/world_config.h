@@ -65,6 +65,9 @@ struct LightingConfig {
 struct WorldConfig {
   std::string model = "models/dark_room.xml";     ///< world MJCF
   std::string vehicle = "models/hexarotor.xml";   ///< vehicle MJCF (models/README.md contract)
+  /// Further MJCF files composed into the world, each loadable on its own: props a scenario
+  /// adds to a shared world (furniture, clutter) without a copy of the world file.
+  std::vector<std::string> props;
   Eigen::Vector3d start_p_WB{0.0, 0.0, 1.2};      ///< start position of B in W [m]
   double start_yaw_deg = 0.0;                     ///< start heading about W's z [deg]
   LightingConfig lighting;
@@ -73,6 +76,7 @@ struct WorldConfig {
   void Serialize(Archive& a) {
     a.Field("model", model);
     a.Field("vehicle", vehicle);
+    a.Field("props", props);
     a.Field("start_p_WB", start_p_WB);
     a.Field("start_yaw_deg", start_yaw_deg);
     a.Field("lighting", lighting);
@@ -86,5 +90,8 @@ std::string RepositoryRoot();
 
 /// `path` unchanged when absolute, else RepositoryRoot()/path.
 std::string ResolveRepositoryPath(const std::string& path);
+
+/// The files to compose for a world, resolved: the world model, its props, then the vehicle.
+std::vector<std::string> WorldModelFiles(const WorldConfig& world);
 
 }  // namespace dve

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+
 #include "estimator/estimator.h"
 #include "tools/dve/synthetic_rgbd.h"
 
@@ -107,6 +109,47 @@ TEST(GuidedSearchTest, FindsTrackedFeaturesNextFrameFromAnOffsetPrediction) {
   EXPECT_GE(found, searched / 2);
   // Measured: 82 of 92 within 1.5 px; the rest lie 1.8-5.3 px off, along edges.
   EXPECT_GE(correct, 0.85 * found);
+}
+
+// A box 4 m away in front of a wall at 6 m, flat grey (no descriptor bits), with the D435's
+// noise added to every pixel: sigma_z = 6.7 cm on the box.
+RgbdFrame NoisyBoxFrame(std::uint64_t seed, const DepthScoreConfig& depth_config) {
+  RgbdFrame frame;
+  frame.color = cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  frame.depth = cv::Mat(480, 640, CV_32FC1, cv::Scalar(6.0f));
+  frame.depth(cv::Rect(300, 200, 100, 100)).setTo(4.0f);
+  cv::RNG rng(seed);
+  for (int v = 0; v < frame.depth.rows; ++v) {
+    for (int u = 0; u < frame.depth.cols; ++u) {
+      float& z = frame.depth.at<float>(v, u);
+      z += static_cast<float>(rng.gaussian(depth_config.DepthError(z)));
+    }
+  }
+  return frame;
+}
+
+TEST(GuidedSearchTest, DepthShapeMatchesAllowForTheD435NoiseAtTheirDepth) {
+  // The tracked point lies 4 px inside the box's corner, so most of its template is on the box
+  // and carries its noise: two noisy templates differ by about 6 cm there, twice the fixed
+  // 3 cm limit.
+  const Eigen::Vector2d corner_inside(304, 204);
+  for (const double noise_factor : {0.0, 1.5}) {
+    FeaturesConfig config;
+    config.match.template_noise_factor = noise_factor;
+    FeatureExtractor extractor(config);
+    const Feature tracked = extractor.DescribeAt(NoisyBoxFrame(1, config.depth), {corner_inside})[0];
+    extractor.DescribeAt(NoisyBoxFrame(2, config.depth), {});
+    SearchQuery query = QueryAround(tracked, corner_inside + Eigen::Vector2d(2.0, 1.0), 3.0);
+    query.by_depth_shape = true;
+    query.depth_template = tracked.depth_template;
+    const auto match = extractor.Search(query);
+    if (noise_factor == 0.0) {
+      EXPECT_FALSE(match.has_value());
+    } else {
+      ASSERT_TRUE(match.has_value());
+      EXPECT_LE((match->uv_px - corner_inside).norm(), 1.5);
+    }
+  }
 }
 
 TEST(GuidedSearchTest, RefusesDescriptorsWithoutContentAndAmbiguousWindows) {

@@ -25,3 +25,7 @@ dve_test(estimator_flight_regression_test estimator_flight_regression_test.cc
               opencv_videoio LABELS scenario)
 target_compile_definitions(estimator_flight_regression_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(estimator_flight_regression_test dve)
+dve_test(dark_flight_comparison_test dark_flight_comparison_test.cc
+         LIBS dve_scenario dve_test_utilities LABELS scenario)
+target_compile_definitions(dark_flight_comparison_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(dark_flight_comparison_test dve)

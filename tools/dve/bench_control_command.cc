@@ -149,8 +149,7 @@ int RunBenchFlight(const std::string& scenario_path, int repeats) {
     summary = loop->summary();
   }
   // Baseline: the bare plant stepped as many ticks with rotors at hover.
-  Plant plant = Plant::Load({ResolveRepositoryPath(scenario.world.model),
-                             ResolveRepositoryPath(scenario.world.vehicle)},
+  Plant plant = Plant::Load(WorldModelFiles(scenario.world),
                             scenario.rates.physics_period_ns());
   plant.Reset(scenario.world.start_p_WB + Eigen::Vector3d(0, 0, 1), Eigen::Quaterniond::Identity());
   const std::clock_t c = std::clock();

@@ -40,7 +40,7 @@ Scene MakeScene(const Scenario& scenario) {
   Scene scene;
   const WorldConfig& world = scenario.world;
   scene.plant = std::make_unique<Plant>(
-      Plant::Load({ResolveRepositoryPath(world.model), ResolveRepositoryPath(world.vehicle)},
+      Plant::Load(WorldModelFiles(world),
                   scenario.rates.physics_period_ns()));
   const Eigen::Quaterniond q_WB(
       Eigen::AngleAxisd(world.start_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));

@@ -21,7 +21,7 @@ SensorScene MakeSensorScene(const Scenario& scenario, const LightingConfig& ligh
   SensorScene scene;
   const WorldConfig& world = scenario.world;
   scene.plant = std::make_unique<Plant>(
-      Plant::Load({ResolveRepositoryPath(world.model), ResolveRepositoryPath(world.vehicle)},
+      Plant::Load(WorldModelFiles(world),
                   scenario.rates.physics_period_ns()));
   scene.plant->Reset(world.start_p_WB,
                      Eigen::Quaterniond(Eigen::AngleAxisd(world.start_yaw_deg * kDegToRad,

@@ -6,7 +6,7 @@ namespace dve {
 
 RenderedWorld::RenderedWorld(const WorldConfig& world, const RenderConfig& render)
     : camera_(render.camera),
-      plant_(Plant::Load({ResolveRepositoryPath(world.model), ResolveRepositoryPath(world.vehicle)},
+      plant_(Plant::Load(WorldModelFiles(world),
                          1'000'000)),
       lighting_(plant_.mujoco().model()) {
   plant_.SetCameraPitch(render.camera, render.camera_pitch_deg * M_PI / 180.0);

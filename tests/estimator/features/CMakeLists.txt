@@ -3,3 +3,4 @@ dve_test(brand_descriptor_test brand_descriptor_test.cc LIBS dve_features LABELS
 target_link_libraries(brand_descriptor_test PRIVATE opencv_imgproc)
 dve_test(keypoint_selection_test keypoint_selection_test.cc LIBS dve_features LABELS unit)
 dve_test(matching_test matching_test.cc LIBS dve_features LABELS unit)
+dve_test(depth_hole_fill_test depth_hole_fill_test.cc LIBS dve_features LABELS unit)

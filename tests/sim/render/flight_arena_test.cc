@@ -1,6 +1,11 @@
 // The flight arena: room for the paper's 4.8 x 1.95 m rectangle, a lit and a very dark half.
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "sim/physics/mujoco_model.h"
+#include "sim/scenario/world_config.h"
+
 #include "tests/sim/render/world_view.h"
 
 namespace dve::testing {
@@ -50,6 +55,29 @@ TEST(FlightArenaTest, RectangleFitsWithMargin) {
     ++checked;
   }
   EXPECT_GE(checked, 20);  // the arena's crates, pillars, boxes and the shelf's parts
+}
+
+TEST(FlightArenaTest, LowCratePropsStandOnTheFloorWellBelowTheFlightAltitude) {
+  const MujocoModel arena = MujocoModel::Compose(
+      {ResolveRepositoryPath("models/flight_arena.xml"),
+       ResolveRepositoryPath("models/arena_low_crates.xml"),
+       ResolveRepositoryPath("models/hexarotor.xml")});
+  const mjModel* m = arena.model();
+  const mjData* d = arena.data();
+  int crates = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    if (name == nullptr || std::string(name).rfind("low_crate_", 0) != 0) continue;
+    ASSERT_EQ(m->geom_type[g], mjGEOM_BOX) << name;
+    const double z = d->geom_xpos[3 * g + 2], half_height = m->geom_size[3 * g + 2];
+    EXPECT_NEAR(z - half_height, 0.0, 1e-9) << name;       // on the floor
+    EXPECT_LE(z + half_height, 1.2 - 0.6) << name;         // 0.6 m below the rectangle's 1.2 m
+    // Inside the rectangle's footprint, where the forward camera sees them from the west half.
+    EXPECT_LT(std::fabs(d->geom_xpos[3 * g]), 2.4) << name;
+    EXPECT_LT(std::fabs(d->geom_xpos[3 * g + 1]), 0.975) << name;
+    ++crates;
+  }
+  EXPECT_EQ(crates, 4);
 }
 
 TEST(FlightArenaTest, LitHalfIsTexturedAndDarkHalfIsNearlyBlack) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "sim/scenario/scenario_yaml.h"
 #include "tests/test_utilities/scenario_errors.h"
@@ -29,6 +30,18 @@ TEST(WorldConfigTest, RelativePathsResolveAgainstTheRepositoryRoot) {
   EXPECT_FALSE(s.world.lighting.onboard_light.enabled);  // off by default
 }
 
+TEST(WorldConfigTest, PropsAreComposedBetweenTheWorldAndTheVehicle) {
+  const Scenario s = LoadScenarioYaml(
+      "world:\n  model: models/flight_arena.xml\n  props: [models/arena_low_crates.xml]\n",
+      "ok.yaml");
+  const std::vector<std::string> files = WorldModelFiles(s.world);
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[0], RepositoryRoot() + "/models/flight_arena.xml");
+  EXPECT_EQ(files[1], RepositoryRoot() + "/models/arena_low_crates.xml");
+  EXPECT_EQ(files[2], RepositoryRoot() + "/models/hexarotor.xml");
+  EXPECT_EQ(WorldModelFiles(WorldConfig{}).size(), 2u);  // no props by default
+}
+
 struct ValidationCase {
   const char* yaml;
   const char* expected;
@@ -48,6 +61,8 @@ INSTANTIATE_TEST_SUITE_P(
                        "bad.yaml:2: world.model: file 'models/nope.xml' not found (resolved to '"},
         ValidationCase{"world:\n  vehicle: /no/such/vehicle.xml\n",
                        "bad.yaml:2: world.vehicle: file '/no/such/vehicle.xml' not found"},
+        ValidationCase{"world:\n  props: [models/arena_low_crates.xml, models/no_crates.xml]\n",
+                       "world.props[1]: file 'models/no_crates.xml' not found"},
         ValidationCase{"world:\n  start_p_WB: [0, .nan, 1]\n",
                        "bad.yaml:2: world.start_p_WB: must be finite, got nan"},
         ValidationCase{"world:\n  start_yaw_deg: 400\n",
