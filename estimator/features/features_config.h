@@ -173,9 +173,8 @@ struct MatchConfig {
   double template_max_cost_m = 0.03;   ///< largest accepted mean absolute difference [m] ...
   /// ... plus this many times the D435's sigma_z at the match's depth: two noisy templates
   /// differ by about 1.1 sigma_z even at the right pixel, so a fixed limit loses every depth
-  /// feature beyond about 2 m. The ratio test still refuses an ambiguous match. 0 by default,
-  /// for the reason fill_holes is off.
-  double template_noise_factor = 0.0;
+  /// feature beyond about 2 m. The ratio test still refuses an ambiguous match.
+  double template_noise_factor = 1.0;
   double template_min_valid_fraction = 0.6;
 
   template <class Archive>
