@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "estimator/core/assert.h"
+#include "estimator/features/depth_hole_fill.h"
 
 namespace dve {
 

@@ -5,7 +5,6 @@
 
 #include "estimator/core/measurements.h"
 #include "estimator/features/brand_descriptor.h"
-#include "estimator/features/depth_hole_fill.h"
 #include "estimator/features/depth_score.h"
 #include "estimator/features/feature.h"
 #include "estimator/features/feature_search.h"

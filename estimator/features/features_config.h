@@ -43,8 +43,8 @@ struct VisualScoreConfig {
 /// depth image in the front end.
 struct DepthScoreConfig {
   /// Fill a dropout with the median of its valid neighbours. Without it the D435 model's
-  /// dropouts at occluding edges remove most depth corners beyond 2 m. Off by default: where
-  /// the image has texture, the extra depth features displace better visual ones (README).
+  /// dropouts at occluding edges remove most depth corners beyond 2 m. Off by default: it
+  /// made the low-light flight worse, where visual features carry the lit half (README).
   bool fill_holes = false;
   int fill_min_neighbours = 3;      ///< a dropout is filled with at least this many valid of 8
   int laplacian_neighbours = 4;     ///< 4 (cross) or 8 (3x3) neighbours in the Laplacian
