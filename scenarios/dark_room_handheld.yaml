@@ -53,8 +53,8 @@ estimator:
     # I_DN of the default camera model, measured by `dve calibrate dark-noise` (README).
     brand:
       dark_noise_intensity: 7.086
-    # No noise allowance on depth-shape matches (1.0 by default): the room is 0.5-3 m deep.
-    # On seeds 1-10 both meet the ATE on 6; without it seeds 1-5 all do (README).
+    # No noise allowance on depth-shape matches (1.0 by default). Measured on seeds 1-10:
+    # both meet the ATE on 6, but without it seeds 1-5 all do, with it only 3 of them.
     match:
       template_noise_factor: 0.0
 pass_criteria:
