@@ -1,6 +1,5 @@
 #include "sim/loop/closed_loop.h"
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -9,6 +8,7 @@
 #include "sim/loop/estimate_feedback.h"
 #include "sim/loop/onboard_sensors.h"
 #include "sim/loop/vehicle_geometry.h"
+#include "sim/loop/wall_time.h"
 
 namespace dve {
 namespace {
@@ -24,12 +24,6 @@ KinematicState ToKinematicState(const KinematicSample& s) {
   k.a_WB_W = s.a_WB_W;
   k.alpha_WB_B = s.dw_WB_B;
   return k;
-}
-
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 double Degrees(double rad) { return rad / kDegToRad; }
@@ -49,8 +43,7 @@ FilterExtrinsicsConfig ModelExtrinsics(const TruthState& truth, const Eigen::Iso
 
 }  // namespace
 
-StateEstimate TruthFeedback::Current() const {
-  const TruthState& truth = plant_.Truth();
+StateEstimate EstimateAtTruth(const TruthState& truth) {
   StateEstimate x;
   x.t = truth.t;
   x.status = EstimatorStatus::kTracking;
@@ -60,6 +53,8 @@ StateEstimate TruthFeedback::Current() const {
   x.covariance.setZero();
   return x;
 }
+
+StateEstimate TruthFeedback::Current() const { return EstimateAtTruth(plant_.Truth()); }
 
 ClosedLoop::ClosedLoop(const Scenario& scenario, std::string variant, RunRecorder* recorder)
     : scenario_(scenario),
@@ -205,7 +200,7 @@ void ClosedLoop::ControlAndRecord() {
 
   // 3. Control: reads only the feedback.
   FlightReferencePoint reference_point;
-  const Clock::time_point control_start = Clock::now();
+  const WallClock::time_point control_start = WallClock::now();
   if (position_controller_) {
     pending_command_ = position_controller_->Update(t_s, feedback_->Current(), *reference_);
     reference_point = reference_->At(t_s);
@@ -238,10 +233,10 @@ void ClosedLoop::SenseAndEstimate() {
   if (!sensors_) return;
   const TimeNs t = clock_.now_ns();
   if (imu_schedule_.FiresAt(t)) {
-    Clock::time_point start = Clock::now();
+    WallClock::time_point start = WallClock::now();
     const ImuReading reading = sensors_->SampleImu();
     timing_.sensors_s += SecondsSince(start);
-    start = Clock::now();
+    start = WallClock::now();
     estimate_feedback_->AddImu(reading.sample);
     timing_.filter_s += SecondsSince(start);
     ++summary_.imu_samples;
@@ -275,7 +270,7 @@ void ClosedLoop::SenseAndEstimate() {
 
 void ClosedLoop::Step() {
   // 1. Plant: the command computed at the last control tick is applied from this tick on.
-  const Clock::time_point physics_start = Clock::now();
+  const WallClock::time_point physics_start = WallClock::now();
   if (path_) {
     plant_.StepKinematic(ToKinematicState(path_->At(ToSeconds(clock_.now_ns() +
                                                                 clock_.period_ns()))));

@@ -31,6 +31,10 @@ class StateFeedback {
   virtual StateEstimate Current() const = 0;
 };
 
+/// The plant's true p_WB, q_WB and v_WB_W as a tracking estimate with zero covariance: what
+/// TruthFeedback reports, and where the estimator under test starts.
+StateEstimate EstimateAtTruth(const TruthState& truth);
+
 /// Truth as the estimate (controller tests): the plant's true p_WB, q_WB and v_WB_W.
 class TruthFeedback : public StateFeedback {
  public:

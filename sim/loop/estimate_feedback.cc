@@ -1,16 +1,10 @@
 #include "sim/loop/estimate_feedback.h"
 
-#include <chrono>
 #include <sstream>
 
+#include "sim/loop/wall_time.h"
+
 namespace dve {
-namespace {
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
 
 EstimateFeedback::EstimateFeedback(const EstimatorConfig& config)
     : config_(config), front_end_(config.features), estimator_(config.filter) {}
@@ -24,12 +18,7 @@ std::string EstimateFeedback::Describe() const {
 
 void EstimateFeedback::Start(const TruthState& truth) {
   const FilterInitConfig& init = config_.filter.init;
-  StateEstimate start;
-  start.t = truth.t;
-  start.status = EstimatorStatus::kTracking;
-  start.p_WB = truth.p_WB;
-  start.q_WB = truth.q_WB;
-  start.v_WB_W = truth.v_WB_W;
+  StateEstimate start = EstimateAtTruth(truth);
   Eigen::Matrix<double, kNavErrorDim, 1> sigma;
   sigma << Eigen::Vector3d::Constant(init.position_sigma),
       Eigen::Vector3d(init.roll_pitch_sigma, init.roll_pitch_sigma, init.yaw_sigma),
@@ -42,10 +31,10 @@ void EstimateFeedback::Start(const TruthState& truth) {
 
 EstimatorUpdateReport EstimateFeedback::AddRgbd(const RgbdFrame& frame, double* front_end_s,
                                                 double* filter_s) {
-  auto start = std::chrono::steady_clock::now();
+  auto start = WallClock::now();
   last_detections_ = front_end_.Detect(frame);
   *front_end_s = SecondsSince(start);
-  start = std::chrono::steady_clock::now();
+  start = WallClock::now();
   EstimatorUpdateReport report =
       estimator_.AddFeatures(frame.t, last_detections_, frame.intrinsics, front_end_.Search());
   *filter_s = SecondsSince(start);

@@ -31,7 +31,6 @@ class EstimateFeedback : public StateFeedback {
   EstimatorUpdateReport AddRgbd(const RgbdFrame& frame, double* front_end_s, double* filter_s);
 
   const Estimator& estimator() const { return estimator_; }
-  const FrontEndReport& last_front_end_report() const { return front_end_.last_report(); }
   /// The detections of the last frame.
   const FeatureList& last_detections() const { return last_detections_; }
 

@@ -1,17 +1,12 @@
 #include "sim/loop/onboard_sensors.h"
 
-#include <chrono>
-
+#include "sim/loop/wall_time.h"
 #include "sim/render/depth_image.h"
 
 namespace dve {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 
@@ -44,10 +39,10 @@ ImuReading OnboardSensors::SampleImu() {
 }
 
 RgbdFrame OnboardSensors::CaptureRgbd(double* render_s, double* models_s) {
-  auto start = std::chrono::steady_clock::now();
+  auto start = WallClock::now();
   const RgbdFrame rendered = renderer_->Render();
   if (render_s) *render_s = SecondsSince(start);
-  start = std::chrono::steady_clock::now();
+  start = WallClock::now();
   camera_.Apply(rendered.color, camera_stream_, camera_image_);
   RgbdFrame frame;
   frame.t = rendered.t;

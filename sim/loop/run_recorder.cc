@@ -28,6 +28,16 @@ void PrintVector(std::FILE* f, const Eigen::VectorXd& v, const char* separator) 
   for (Eigen::Index i = 0; i < v.size(); ++i) std::fprintf(f, "%s%.9g", separator, v[i]);
 }
 
+constexpr const char* kTumHeader = "# timestamp tx ty tz qx qy qz qw\n";
+
+// One TUM line: t [s], p [m], q as x y z w.
+void PrintTumPose(std::FILE* f, TimeNs t, const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  std::fputs(Seconds(t).c_str(), f);
+  PrintVector(f, p, " ");
+  PrintVector(f, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()), " ");
+  std::fputc('\n', f);
+}
+
 }  // namespace
 
 RunRecorder::RunRecorder(const std::string& directory) : directory_(directory) {
@@ -72,11 +82,7 @@ void RunRecorder::RecordTruth(const TruthState& truth) {
   PrintVector(csv, truth.w_WB_B, ",");
   std::fputc('\n', csv);
 
-  std::FILE* tum = Open(truth_tum_, "truth.tum", "# timestamp tx ty tz qx qy qz qw\n").handle;
-  std::fputs(Seconds(truth.t).c_str(), tum);
-  PrintVector(tum, truth.p_WB, " ");
-  PrintVector(tum, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()), " ");
-  std::fputc('\n', tum);
+  PrintTumPose(Open(truth_tum_, "truth.tum", kTumHeader).handle, truth.t, truth.p_WB, q);
 }
 
 void RunRecorder::Flush() {
@@ -100,12 +106,7 @@ void RunRecorder::RecordEstimate(const StateEstimate& x) {
   PrintVector(csv, x.covariance.diagonal().head<6>().cwiseMax(0.0).cwiseSqrt(), ",");
   std::fprintf(csv, ",%d\n", static_cast<int>(x.status));
 
-  std::FILE* tum =
-      Open(estimate_tum_, "estimate.tum", "# timestamp tx ty tz qx qy qz qw\n").handle;
-  std::fputs(Seconds(x.t).c_str(), tum);
-  PrintVector(tum, x.p_WB, " ");
-  PrintVector(tum, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()), " ");
-  std::fputc('\n', tum);
+  PrintTumPose(Open(estimate_tum_, "estimate.tum", kTumHeader).handle, x.t, x.p_WB, q);
 }
 
 void RunRecorder::RecordFrame(const filter::FrameReport& r, double mean_grey,
@@ -141,13 +142,8 @@ void RunRecorder::RecordFlight(TimeNs t, const FlightReferencePoint& reference,
   PrintVector(csv, reference.a_W, ",");
   std::fprintf(csv, ",%.9g\n", reference.yaw);
 
-  std::FILE* tum =
-      Open(reference_tum_, "reference.tum", "# timestamp tx ty tz qx qy qz qw\n").handle;
   const Eigen::Quaterniond q(Eigen::AngleAxisd(reference.yaw, Eigen::Vector3d::UnitZ()));
-  std::fputs(Seconds(t).c_str(), tum);
-  PrintVector(tum, reference.p_W, " ");
-  PrintVector(tum, Eigen::Vector4d(q.x(), q.y(), q.z(), q.w()), " ");
-  std::fputc('\n', tum);
+  PrintTumPose(Open(reference_tum_, "reference.tum", kTumHeader).handle, t, reference.p_W, q);
 
   std::string header =
       "t_s,roll_cmd,pitch_cmd,yaw_rate_cmd,thrust_N,u_roll,u_pitch,u_thrust,d_x,d_y,d_z";

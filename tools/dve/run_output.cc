@@ -71,13 +71,12 @@ void DrawLight(const std::vector<FrameRecord>& frames, const std::string& png) {
 }  // namespace
 
 RunScore ScoreRun(const std::string& run_dir) {
-  const eval::Trajectory gt =
-      eval::ReadTrajectory(run_dir + "/truth.tum", eval::TrajectoryFormat::kTum);
-  const eval::Trajectory est =
-      eval::ReadTrajectory(run_dir + "/estimate.tum", eval::TrajectoryFormat::kTum);
   RunScore score;
-  score.posyaw = ScoreWith(gt, est, eval::Alignment::kPosYaw);
-  score.none = ScoreWith(gt, est, eval::Alignment::kNone);
+  score.truth = eval::ReadTrajectory(run_dir + "/truth.tum", eval::TrajectoryFormat::kTum);
+  score.estimate =
+      eval::ReadTrajectory(run_dir + "/estimate.tum", eval::TrajectoryFormat::kTum);
+  score.posyaw = ScoreWith(score.truth, score.estimate, eval::Alignment::kPosYaw);
+  score.none = ScoreWith(score.truth, score.estimate, eval::Alignment::kNone);
   score.criteria.ate_rmse_m = score.posyaw.ate.translation_m.rmse;
   score.criteria.final_drift_percent = score.posyaw.drift.final_error_percent;
   return score;
@@ -113,10 +112,8 @@ void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunS
   metrics["pass_criteria"] = pass;
   WriteText(run_dir + "/metrics.json", metrics.dump(2) + "\n");
 
-  const eval::Trajectory gt =
-      eval::ReadTrajectory(run_dir + "/truth.tum", eval::TrajectoryFormat::kTum);
-  const eval::Trajectory est =
-      eval::ReadTrajectory(run_dir + "/estimate.tum", eval::TrajectoryFormat::kTum);
+  const eval::Trajectory& gt = score.truth;
+  const eval::Trajectory& est = score.estimate;
   const eval::MatchedTrajectories matched =
       eval::Match(gt, est, eval::Associate(gt, est, score.posyaw.options.max_difference_s, 0.0));
   eval::DrawTopView(matched, score.posyaw.ate.transform, run_dir + "/top_view.png");

@@ -12,6 +12,8 @@ namespace dve::cli {
 /// The estimate of a finished estimator run scored against its truth, as both lie in the run
 /// directory (truth.tum, estimate.tum; same timestamps, so association is exact).
 struct RunScore {
+  eval::Trajectory truth;     ///< truth.tum, as read
+  eval::Trajectory estimate;  ///< estimate.tum, as read
   eval::Score posyaw;  ///< posyaw (4-DoF) alignment, as rpg for visual-inertial estimates
   eval::Score none;    ///< no alignment: estimator W = plant W at the start
   EstimateScore criteria;  ///< what the pass criteria read (posyaw)
