@@ -26,7 +26,8 @@ inline int HammingDistance(const Descriptor256& a, const Descriptor256& b) {
 }
 
 /// The local depth shape around a keypoint: kDepthTemplateSide^2 samples, MatchConfig's
-/// template_step_px apart, of the smoothed depth minus the keypoint's, clipped to
+/// template_step_px apart, of the front end's depth (dropouts filled when
+/// DepthScoreConfig::fill_holes is on) minus the keypoint's, clipped to
 /// +-template_clip_m [m]; NaN where depth is missing. Guided matching tracks with it the depth
 /// features whose descriptor has too few bits set (flat, dark surroundings).
 inline constexpr int kDepthTemplateSide = 9;

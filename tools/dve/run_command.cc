@@ -7,7 +7,6 @@
 #include <string>
 
 #include "sim/loop/closed_loop.h"
-#include "sim/render/egl_context.h"
 #include "sim/render/renderer.h"
 #include "sim/loop/pass_criteria.h"
 #include "sim/scenario/scenario_yaml.h"
@@ -30,13 +29,7 @@ struct RunOptions {
 
 int Run(const RunOptions& options) {
   cv::setNumThreads(1);  // determinism: no OpenCV worker threads in a run
-  Scenario scenario;
-  try {
-    scenario = LoadScenarioFile(options.scenario);
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  }
+  Scenario scenario = LoadScenarioFile(options.scenario);
   if (options.seed_given) scenario.seed = options.seed;
   const std::string out = options.out.empty()
                               ? "runs/" + scenario.name + "_seed" + std::to_string(scenario.seed)
@@ -44,19 +37,7 @@ int Run(const RunOptions& options) {
 
   RunRecorder recorder(out);
   recorder.WriteText("scenario.yaml", ScenarioToYaml(scenario));
-  std::unique_ptr<ClosedLoop> loop;
-  try {
-    loop = ClosedLoop::ForScenario(scenario, &recorder);
-  } catch (const MujocoError& e) {
-    std::cerr << "dve run: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const ConfigError& e) {
-    std::cerr << options.scenario << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const EglError& e) {
-    std::cerr << "dve run: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  const std::unique_ptr<ClosedLoop> loop = ClosedLoop::ForScenario(scenario, &recorder);
   std::cout << loop->Wiring() << std::flush;
   std::unique_ptr<RunVideo> video;
   if (options.video) {
@@ -64,13 +45,8 @@ int Run(const RunOptions& options) {
       std::cerr << "dve run: --video needs an estimator run (control.feedback: estimate)\n";
       return kExitBadInput;
     }
-    try {
-      video = std::make_unique<RunVideo>(out + "/onboard.mp4", scenario.rates.camera_hz,
-                                         IntrinsicsFor(scenario.render));
-    } catch (const VideoError& e) {
-      std::cerr << "dve run: " << e.what() << "\n";
-      return kExitBadInput;
-    }
+    video = std::make_unique<RunVideo>(out + "/onboard.mp4", scenario.rates.camera_hz,
+                                       IntrinsicsFor(scenario.render));
     loop->ObserveFrames([&video](const RgbdFrame& frame, const FeatureList& detections,
                                  const Estimator& estimator) {
       video->Add(frame, detections, estimator);
@@ -116,8 +92,6 @@ int Run(const RunOptions& options) {
                 s.diverged ? ("diverged at " + std::to_string(s.divergence_t_s) + " s: " +
                               s.divergence_reason).c_str()
                            : "no divergence");
-  }
-  if (loop->estimator() != nullptr) {
     // The track audit (frames.csv): tracked features against their true landmarks.
     long audited = 0, off = 0;
     for (const FrameRecord& f : loop->frames()) {
@@ -160,7 +134,10 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   command->add_flag("--video", options->video,
                     "Also write onboard.mp4: the onboard view with features by modality beside "
                     "the colour-mapped depth");
-  command->callback([options, &exit_code] { exit_code = Run(*options); });
+  // Bad input of any kind (scenario, model, EGL, video writer) is reported and exits 2.
+  command->callback([options, &exit_code] {
+    exit_code = RunReportingErrors("dve run", options->scenario, [&] { return Run(*options); });
+  });
 }
 
 }  // namespace dve::cli

@@ -71,10 +71,7 @@ void RunVideo::Add(const RgbdFrame& frame, const FeatureList& detections,
   colour.convertTo(left, CV_8UC3, gain);
 
   // Depth, colour-mapped; missing depth black.
-  cv::Mat depth8;
-  frame.depth.convertTo(depth8, CV_8UC1, 255.0 / max_depth_m_);
-  cv::applyColorMap(depth8, right, cv::COLORMAP_TURBO);
-  right.setTo(cv::Scalar(0, 0, 0), frame.depth <= 0.0f);
+  DepthPreview(frame.depth, max_depth_m_).copyTo(right);
 
   for (const Feature& d : detections) {
     cv::circle(left, Pixel(d.uv_px), 4, ModalityColour(d.modality), 1, cv::LINE_AA);
