@@ -47,6 +47,7 @@ set(DVE_LIBRARY_FOLDERS
   sim/control
   sim/loop
   sim/eval
+  sim/run
   sim/dataset
   sim/study
   tools)

@@ -45,7 +45,17 @@ void AppendPanel(const PlotPanel& panel, int panel_index, std::ostringstream& sc
   script << "set title " << Quoted(panel.title) << "\n"
          << "set xlabel " << Quoted(panel.x_label) << "\n"
          << "set ylabel " << Quoted(panel.y_label) << "\n"
-         << (panel.equal_axes ? "set size ratio -1\n" : "set size noratio\n");
+         << (panel.equal_axes ? "set size ratio -1\n" : "set size noratio\n")
+         << (panel.log_y ? "set logscale y\n" : "unset logscale y\n");
+  if (panel.x_tics.empty()) {
+    script << "set xtics autofreq\n";
+  } else {
+    script << "set xtics (";
+    for (std::size_t t = 0; t < panel.x_tics.size(); ++t) {
+      script << (t ? ", " : "") << Quoted(panel.x_tics[t].second) << " " << panel.x_tics[t].first;
+    }
+    script << ")\n";
+  }
   if (panel.series.empty()) {
     script << "set label 1 'no data' at graph 0.5, graph 0.5 center\n"
            << "plot [0:1] [0:1] 1/0 notitle\nunset label 1\n";

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 /// Line and point charts rendered to PNG by gnuplot (Debian package gnuplot-nox), for run
@@ -20,6 +21,9 @@ struct PlotPanel {
   std::string y_label;
   std::vector<PlotSeries> series;
   bool equal_axes = false;  ///< same scale on x and y (top views)
+  /// Labelled x tics (position, label) instead of numbers; empty for gnuplot's own.
+  std::vector<std::pair<double, std::string>> x_tics = {};
+  bool log_y = false;  ///< logarithmic y axis
 };
 
 /// Renders panels stacked top to bottom into one PNG of width_px x (height_px per panel).

@@ -1,6 +1,7 @@
 #include "sim/loop/closed_loop.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "estimator/core/assert.h"
@@ -111,6 +112,7 @@ void ClosedLoop::AttachEstimator() {
   sensors_ = std::make_unique<OnboardSensors>(scenario_, plant_);
   EstimatorConfig estimator = scenario_.estimator;
   estimator.filter.extrinsics = ModelExtrinsics(plant_.Truth(), sensors_->CameraPose());
+  scenario_.estimator = estimator;  // the configuration that runs is the one recorded
   auto feedback = std::make_unique<EstimateFeedback>(estimator);
   feedback->Start(plant_.Truth());
   estimate_feedback_ = feedback.get();
@@ -219,6 +221,10 @@ void ClosedLoop::ControlAndRecord() {
     squared_error_sum_ += error * error;
     summary_.tracking_max_m = std::max(summary_.tracking_max_m, error);
   }
+  if (estimate_feedback_) {
+    const double error = (feedback_->Current().p_WB - truth.p_WB).norm();
+    summary_.max_position_error_m = std::max(summary_.max_position_error_m, error);
+  }
   if (recorder_) {
     recorder_->RecordTruth(truth);
     if (estimate_feedback_) recorder_->RecordEstimate(feedback_->Current());
@@ -292,10 +298,44 @@ void ClosedLoop::Step() {
 
   // 3 and 4.
   ControlAndRecord();
+  CheckStopConditions();
 }
 
 void ClosedLoop::Run() {
-  while (clock_.now_ns() < end_ns_) Step();
+  while (clock_.now_ns() < end_ns_ && !stopped()) Step();
+}
+
+void ClosedLoop::StopEarly(EarlyStop why, std::string reason) {
+  summary_.stop = why;
+  summary_.stop_t_s = ToSeconds(clock_.now_ns());
+  summary_.stop_reason = std::move(reason);
+}
+
+void ClosedLoop::CheckStopConditions() {
+  const OutcomeConfig& outcome = scenario_.outcome;
+  if (estimate_feedback_) {
+    const filter::Divergence& d = estimate_feedback_->estimator().divergence();
+    if (d.diverged) return StopEarly(EarlyStop::kDiverged, d.reason);
+    if (outcome.lost_error_m > 0.0 && control_schedule_.FiresAt(clock_.now_ns())) {
+      const double error = (feedback_->Current().p_WB - plant_.Truth().p_WB).norm();
+      if (error > outcome.lost_error_m) {
+        char reason[128];
+        std::snprintf(reason, sizeof reason, "position error %.3f m > lost_error_m %.3f m",
+                      error, outcome.lost_error_m);
+        return StopEarly(EarlyStop::kLost, reason);
+      }
+    }
+  }
+  if (outcome.detect_crashes && !path_) {
+    // A vehicle that starts on its skids touches the floor until it lifts off: only a touch
+    // after it has been clear of everything is a crash.
+    const std::string geom = plant_.WorldGeomInContact();
+    if (geom.empty()) {
+      airborne_ = true;
+    } else if (airborne_) {
+      StopEarly(EarlyStop::kCrashed, "touched world geom '" + geom + "'");
+    }
+  }
 }
 
 const LoopSummary& ClosedLoop::summary() const {

@@ -116,8 +116,13 @@ class ClosedLoop {
 
   /// One physics tick through stages 1-4.
   void Step();
-  /// Steps until the scenario's duration.
+  /// Steps until the scenario's duration, or until the run stops early (stopped()).
   void Run();
+  /// True once a divergence, a loss or a crash ended the run (summary().stop says which).
+  bool stopped() const { return summary_.stop != EarlyStop::kNone; }
+  /// The scenario as it runs: the file's, with the estimator's extrinsics replaced by the
+  /// vehicle model's mounting (estimator runs). What a run directory's scenario.yaml holds.
+  const Scenario& scenario() const { return scenario_; }
 
   TimeNs now_ns() const { return clock_.now_ns(); }
   const Plant& plant() const { return plant_; }
@@ -139,6 +144,9 @@ class ClosedLoop {
   /// the position and attitude controllers (shared by the flight variants).
   void StartFlight();
   void AttachEstimator();
+  /// Ends the run early when the estimator diverged, is lost, or the vehicle crashed.
+  void CheckStopConditions();
+  void StopEarly(EarlyStop why, std::string reason);
   std::string SensorWiring() const;   // onboard sensors and the estimator, started from the truth
 
   Scenario scenario_;
@@ -168,6 +176,7 @@ class ClosedLoop {
   // Hand-held runs.
   std::optional<HandheldPath> path_;
 
+  bool airborne_ = false;  // clear of the world's geometry since the start (crash detection)
   mutable LoopSummary summary_;
   LoopTiming timing_;
   double squared_error_sum_ = 0.0;

@@ -7,6 +7,14 @@
 
 namespace dve {
 
+/// Why a run stopped before its duration (scenario key `outcome`).
+enum class EarlyStop {
+  kNone,      ///< ran to its duration
+  kDiverged,  ///< the estimator declared divergence (its own report)
+  kLost,      ///< the estimate's position error exceeded outcome.lost_error_m (the harness's test)
+  kCrashed,   ///< a vehicle geom touched a world geom
+};
+
 /// What a run did, for its report and pass criteria. Sampled at the control rate.
 struct LoopSummary {
   std::int64_t ticks = 0;          ///< physics ticks run
@@ -25,6 +33,11 @@ struct LoopSummary {
   bool diverged = false;           ///< the estimator declared divergence
   double divergence_t_s = 0.0;     ///< when [s]
   std::string divergence_reason;   ///< why (estimator/filter/frame_report.h Divergence)
+  double max_position_error_m = 0.0;  ///< largest |p_WB estimate - p_WB true| [m]
+  // Why the run stopped early, if it did.
+  EarlyStop stop = EarlyStop::kNone;
+  double stop_t_s = 0.0;           ///< when [s]
+  std::string stop_reason;         ///< what happened, for people
 };
 
 }  // namespace dve

@@ -192,6 +192,23 @@ void Plant::UpdateTruth(bool from_kinematic, const KinematicState& kinematic) {
   s.f_I = s.q_WI.conjugate() * (s.a_WI_W - Vec(m->opt.gravity));
 }
 
+std::string Plant::WorldGeomInContact() const {
+  const mjModel* m = model_.model();
+  const mjData* d = model_.data();
+  const int vehicle_root = m->body_rootid[body_id_];
+  const auto on_vehicle = [&](int geom) { return m->body_rootid[m->geom_bodyid[geom]] == vehicle_root; };
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& contact = d->contact[i];
+    if (contact.dist > 0.0) continue;  // within the margin, not touching
+    const bool first = on_vehicle(contact.geom1), second = on_vehicle(contact.geom2);
+    if (first == second) continue;
+    const int world_geom = first ? contact.geom2 : contact.geom1;
+    const char* name = mj_id2name(m, mjOBJ_GEOM, world_geom);
+    return name != nullptr ? name : "geom " + std::to_string(world_geom);
+  }
+  return "";
+}
+
 Eigen::Isometry3d Plant::CameraPose(const std::string& camera) const {
   return OpticalCameraPose(model_, model_.RequireId(mjOBJ_CAMERA, camera));
 }

@@ -76,6 +76,10 @@ class Plant {
   double HoverThrustN() const;
   double MassKg() const { return mass_kg_; }
 
+  /// The name of a world geom that a geom of the vehicle touches at the present tick (MuJoCo's
+  /// contacts of the last step), or "" when none does. An unnamed geom is named "geom <id>".
+  std::string WorldGeomInContact() const;
+
   /// Pose of a camera's OpenCV optical frame C in W (OpticalCameraPose).
   Eigen::Isometry3d CameraPose(const std::string& camera) const;
   /// Tilts a camera of the vehicle (and its same-named site, if any) by `pitch_rad` about the

@@ -68,6 +68,7 @@ void Scenario::Validate() const {
   ValidateNested("control", control);
   ValidateNested("reference", reference);
   ValidateNested("pass_criteria", pass_criteria);
+  ValidateNested("outcome", outcome);
   ValidateNested("estimator", estimator);
 }
 

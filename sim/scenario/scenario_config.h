@@ -9,6 +9,7 @@
 #include "sim/scenario/camera_noise_config.h"
 #include "sim/scenario/depth_noise_config.h"
 #include "sim/scenario/imu_config.h"
+#include "sim/scenario/outcome_config.h"
 #include "sim/scenario/pass_criteria_config.h"
 #include "sim/scenario/rates_config.h"
 #include "sim/scenario/reference_config.h"
@@ -46,6 +47,7 @@ struct Scenario {
   ControlConfig control;
   ReferenceConfig reference;
   PassCriteriaConfig pass_criteria;
+  OutcomeConfig outcome;
   EstimatorConfig estimator;
 
   template <class Archive>
@@ -61,6 +63,7 @@ struct Scenario {
     a.Field("control", control);
     a.Field("reference", reference);
     a.Field("pass_criteria", pass_criteria);
+    a.Field("outcome", outcome);
     a.Field("estimator", estimator);
   }
   void Validate() const;

@@ -20,7 +20,57 @@ struct ParsedScenario {
   std::map<std::string, int> key_lines;
 };
 
-ParsedScenario Parse(const std::string& text, const std::string& file_label) {
+std::string Describe(const ScenarioOverride& o) { return o.key_path + "=" + o.value_yaml; }
+
+std::vector<std::string> SplitPath(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', begin);
+    parts.push_back(path.substr(begin, dot - begin));
+    if (dot == std::string::npos) return parts;
+    begin = dot + 1;
+  }
+}
+
+// Sets `o` in the document `root`, after checking its path against every key a scenario has
+// (the resolved defaults), so a misspelt override is named as such.
+void ApplyOverride(YAML::Node root, const ScenarioOverride& o, const std::string& file_label) {
+  const auto fail = [&](const std::string& problem) {
+    throw ScenarioError({file_label + ": override " + Describe(o) + ": " + problem});
+  };
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value_yaml);
+  } catch (const YAML::ParserException& e) {
+    fail("malformed YAML value: " + e.msg);
+  }
+  YAML::Node known = YAML::Load(ScenarioToYaml(Scenario{}));
+  const std::vector<std::string> parts = SplitPath(o.key_path);
+  std::string walked;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    if (!known.IsMap()) fail("'" + walked + "' has no keys below it");
+    std::vector<std::string> keys;
+    for (const auto& entry : known) keys.push_back(entry.first.as<std::string>());
+    if (!known[part]) {
+      const std::string near = yaml::ClosestKey(part, keys);
+      fail("unknown key '" + part + "'" + (walked.empty() ? "" : " in '" + walked + "'") +
+           (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+    known.reset(known[part]);
+    walked = yaml::JoinPath(walked, part);
+  }
+  YAML::Node node = root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!node[parts[i]] || !node[parts[i]].IsMap()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[parts[i]]);
+  }
+  node[parts.back()] = value;
+}
+
+ParsedScenario Parse(const std::string& text, const std::string& file_label,
+                     const std::vector<ScenarioOverride>& overrides = {}) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -32,6 +82,7 @@ ParsedScenario Parse(const std::string& text, const std::string& file_label) {
     throw ScenarioError({file_label + ":1: the scenario must be a YAML mapping of keys, got " +
                          yaml::KindOf(root)});
   }
+  for (const ScenarioOverride& o : overrides) ApplyOverride(root, o, file_label);
   yaml::ReadContext context{file_label, {}, {}};
   ParsedScenario parsed;
   yaml::ReadArchive::ReadStruct(root, "", context, parsed.scenario);
@@ -67,11 +118,26 @@ Scenario ParseScenarioYaml(const std::string& text, const std::string& file_labe
   return Parse(text, file_label).scenario;
 }
 
-Scenario LoadScenarioYaml(const std::string& text, const std::string& file_label) {
-  ParsedScenario parsed = Parse(text, file_label);
+ScenarioOverride ParseScenarioOverride(const std::string& assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0 || equals + 1 == assignment.size()) {
+    throw ScenarioError({"override '" + assignment + "': expected key.path=value"});
+  }
+  return {assignment.substr(0, equals), assignment.substr(equals + 1)};
+}
+
+Scenario LoadScenarioYaml(const std::string& text, const std::string& file_label,
+                          const std::vector<ScenarioOverride>& overrides) {
+  ParsedScenario parsed = Parse(text, file_label, overrides);
   try {
     parsed.scenario.Validate();
   } catch (const ConfigError& e) {
+    for (const ScenarioOverride& o : overrides) {
+      if (e.key_path() == o.key_path || e.key_path().rfind(o.key_path + ".", 0) == 0) {
+        throw ScenarioError({file_label + ": override " + Describe(o) + ": " + e.key_path() +
+                             ": " + e.problem()});
+      }
+    }
     const int line = LineOfPath(parsed.key_lines, e.key_path());
     const std::string where = line > 0 ? ":" + std::to_string(line) : "";
     throw ScenarioError({file_label + where + ": " + e.key_path() + ": " + e.problem()});
@@ -79,13 +145,14 @@ Scenario LoadScenarioYaml(const std::string& text, const std::string& file_label
   return parsed.scenario;
 }
 
-Scenario LoadScenarioFile(const std::string& path) {
+Scenario LoadScenarioFile(const std::string& path,
+                          const std::vector<ScenarioOverride>& overrides) {
   std::ifstream file(path);
   if (!file) throw ScenarioError({path + ": cannot open the scenario file"});
   std::ostringstream text;
   text << file.rdbuf();
   if (file.bad()) throw ScenarioError({path + ": read error"});
-  return LoadScenarioYaml(text.str(), path);
+  return LoadScenarioYaml(text.str(), path, overrides);
 }
 
 std::string ScenarioToYaml(const Scenario& scenario) {

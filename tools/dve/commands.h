@@ -26,6 +26,8 @@ std::string VersionText();
 
 void AddValidateCommand(CLI::App& app, int& exit_code);
 void AddRunCommand(CLI::App& app, int& exit_code);
+/// `dve study` and `dve study report`.
+void AddStudyCommand(CLI::App& app, int& exit_code);
 void AddBenchMpcCommand(CLI::App& app, int& exit_code);
 void AddBenchFlightCommand(CLI::App& app, int& exit_code);
 /// `dve bench sensors`, `dve calibrate dark-noise` and `dve sensors`.

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   int exit_code = kExitSuccess;
   AddValidateCommand(app, exit_code);
   AddRunCommand(app, exit_code);
+  AddStudyCommand(app, exit_code);
   AddBenchMpcCommand(app, exit_code);
   AddBenchFlightCommand(app, exit_code);
   AddBenchSensorsCommand(app, exit_code);

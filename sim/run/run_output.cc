@@ -1,7 +1,6 @@
-#include "tools/dve/run_output.h"
+#include "sim/run/run_output.h"
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -10,8 +9,9 @@
 #include "sim/eval/gnuplot.h"
 #include "sim/eval/html_report.h"
 #include "sim/eval/trajectory.h"
+#include "sim/run/atomic_file.h"
 
-namespace dve::cli {
+namespace dve {
 namespace {
 
 std::string Fixed(double value, int decimals) {
@@ -21,9 +21,7 @@ std::string Fixed(double value, int decimals) {
 }
 
 void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  if (!file) throw std::runtime_error(path + ": cannot write");
+  WriteFileAtomically(path, text);
 }
 
 eval::Score ScoreWith(const eval::Trajectory& gt, const eval::Trajectory& est,
@@ -82,13 +80,18 @@ RunScore ScoreRun(const std::string& run_dir) {
   return score;
 }
 
-void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunScore& score,
-                    const std::vector<CriterionResult>& criteria, const std::string& run_dir) {
+void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResult& result,
+                    const std::string& run_dir) {
+  const Scenario& scenario = loop.scenario();
+  const std::vector<CriterionResult>& criteria = result.criteria;
   const LoopSummary& s = loop.summary();
   nlohmann::ordered_json metrics;
   metrics["scenario"] = scenario.name;
   metrics["seed"] = scenario.seed;
   metrics["variant"] = loop.variant();
+  metrics["outcome"] = OutcomeName(result.outcome);
+  metrics["outcome_reason"] = result.reason;
+  metrics["end_t_s"] = result.end_t_s;
   metrics["ate_posyaw_rmse_m"] = score.posyaw.ate.translation_m.rmse;
   metrics["ate_posyaw_rotation_rmse_deg"] = score.posyaw.ate.rotation_deg.rmse;
   metrics["ate_none_rmse_m"] = score.none.ate.translation_m.rmse;
@@ -135,7 +138,10 @@ void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunS
       {"final drift [% of distance]", Fixed(score.posyaw.drift.final_error_percent, 3), "",
        true},
       {"diverged", s.diverged ? "yes, at " + Fixed(s.divergence_t_s, 2) + " s" : "no", "",
-       true}};
+       true},
+      {"outcome", std::string(OutcomeName(result.outcome)) +
+                      (result.reason.empty() ? "" : " (" + result.reason + ")"),
+       "", result.passed()}};
   if (loop.variant() != "handheld_path") {
     report.metrics.push_back({"tracking RMS [m]", Fixed(s.tracking_rms_m, 4), "", true});
   }
@@ -149,4 +155,4 @@ void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunS
   WriteText(run_dir + "/report.html", eval::RenderHtmlReport(report));
 }
 
-}  // namespace dve::cli
+}  // namespace dve

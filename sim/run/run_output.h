@@ -6,8 +6,9 @@
 #include "sim/eval/score.h"
 #include "sim/loop/closed_loop.h"
 #include "sim/loop/pass_criteria.h"
+#include "sim/run/run_result.h"
 
-namespace dve::cli {
+namespace dve {
 
 /// The estimate of a finished estimator run scored against its truth, as both lie in the run
 /// directory (truth.tum, estimate.tum; same timestamps, so association is exact).
@@ -24,8 +25,8 @@ struct RunScore {
 RunScore ScoreRun(const std::string& run_dir);
 
 /// Writes metrics.json, top_view.png, axis_error.png, features.png, light.png and
-/// report.html into the run directory.
-void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunScore& score,
-                    const std::vector<CriterionResult>& criteria, const std::string& run_dir);
+/// report.html into the run directory: the score, the outcome and the criteria of `result`.
+void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResult& result,
+                    const std::string& run_dir);
 
-}  // namespace dve::cli
+}  // namespace dve
