@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -48,8 +49,23 @@ void AppendPanel(const PlotPanel& panel, int panel_index, std::ostringstream& sc
          << (panel.equal_axes ? "set size ratio -1\n" : "set size noratio\n")
          << (panel.log_y ? "set logscale y\n" : "unset logscale y\n");
   if (panel.x_tics.empty()) {
-    script << "set xtics autofreq\n";
+    script << "set xtics autofreq\nset autoscale x\n";
   } else {
+    // Labelled tics are categories: the axis spans them with half a category to spare (a box
+    // plot at a constant x has no x range of its own).
+    double low = panel.x_tics.front().first, high = low;
+    for (const auto& tic : panel.x_tics) {
+      low = std::min(low, tic.first);
+      high = std::max(high, tic.first);
+    }
+    script << "set xrange [" << low - 0.5 << ":" << high + 0.5 << "]\n";
+    // Box plots share each category: as wide as their number per category allows.
+    std::size_t boxes = 0;
+    for (const PlotSeries& series : panel.series) boxes += series.style.rfind("boxplot", 0) == 0;
+    const std::size_t per_tic = std::max<std::size_t>(
+        1, (boxes + panel.x_tics.size() - 1) / panel.x_tics.size());
+    script << "set boxwidth " << 0.7 / static_cast<double>(per_tic) << " absolute\n"
+           << "set style fill solid 0.25 border -1\n";
     script << "set xtics (";
     for (std::size_t t = 0; t < panel.x_tics.size(); ++t) {
       script << (t ? ", " : "") << Quoted(panel.x_tics[t].second) << " " << panel.x_tics[t].first;
@@ -78,7 +94,7 @@ void RenderPng(const std::vector<PlotPanel>& panels, const std::string& png_path
   script << "set terminal pngcairo size " << width_px << ","
          << panel_height_px * int(panels.size()) << " font 'sans,10'\n"
          << "set output " << Quoted(temporary) << "\n"
-         << "set grid\nset key outside right top\n";
+         << "set grid\nset key outside right top noenhanced\nset termoption noenhanced\n";
   if (panels.size() > 1) script << "set multiplot layout " << panels.size() << ",1\n";
   for (std::size_t p = 0; p < panels.size(); ++p) AppendPanel(panels[p], int(p), script);
   if (panels.size() > 1) script << "unset multiplot\n";

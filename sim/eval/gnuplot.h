@@ -21,7 +21,8 @@ struct PlotPanel {
   std::string y_label;
   std::vector<PlotSeries> series;
   bool equal_axes = false;  ///< same scale on x and y (top views)
-  /// Labelled x tics (position, label) instead of numbers; empty for gnuplot's own.
+  /// Labelled x tics (position, label) instead of numbers, the x axis spanning them with half
+  /// a unit to spare (categories, as in box plots); empty for gnuplot's own tics and range.
   std::vector<std::pair<double, std::string>> x_tics = {};
   bool log_y = false;  ///< logarithmic y axis
 };

@@ -29,3 +29,6 @@ dve_test(dark_flight_comparison_test dark_flight_comparison_test.cc
          LIBS dve_scenario dve_test_utilities LABELS scenario)
 target_compile_definitions(dark_flight_comparison_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(dark_flight_comparison_test dve)
+dve_test(study_command_test study_command_test.cc LIBS dve_test_utilities LABELS scenario)
+target_compile_definitions(study_command_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(study_command_test dve)
