@@ -5,6 +5,8 @@
 # loop runs), slow (long statistical runs). Tests run from the repository root so that they can
 # name models and fixtures by their repository paths.
 set(DVE_TEST_LABELS unit component scenario slow)
+set(DVE_TEST_TMPDIR ${PROJECT_BINARY_DIR}/test_tmp/)
+file(MAKE_DIRECTORY ${DVE_TEST_TMPDIR})
 
 function(dve_test name)
   cmake_parse_arguments(T "" "" "LIBS;LABELS" ${ARGN})
@@ -23,5 +25,8 @@ function(dve_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  # Each build's tests write their files under the build folder (GoogleTest's TempDir()), so
+  # two builds testing at once never share a folder.
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}"
+                       ENVIRONMENT "TEST_TMPDIR=${DVE_TEST_TMPDIR}")
 endfunction()

@@ -21,14 +21,12 @@ dve_test(features_commands_test features_commands_test.cc LABELS component)
 target_compile_definitions(features_commands_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(features_commands_test dve)
 dve_test(estimator_flight_regression_test estimator_flight_regression_test.cc
-         LIBS dve_scenario dve_test_utilities nlohmann_json::nlohmann_json opencv_core
+         LIBS dve_run dve_scenario dve_test_utilities nlohmann_json::nlohmann_json opencv_core
               opencv_videoio LABELS scenario)
 target_compile_definitions(estimator_flight_regression_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(estimator_flight_regression_test dve)
 dve_test(dark_flight_comparison_test dark_flight_comparison_test.cc
-         LIBS dve_scenario dve_test_utilities LABELS scenario)
-target_compile_definitions(dark_flight_comparison_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
-add_dependencies(dark_flight_comparison_test dve)
+         LIBS dve_run dve_scenario LABELS scenario)
 dve_test(study_command_test study_command_test.cc LIBS dve_test_utilities LABELS scenario)
 target_compile_definitions(study_command_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(study_command_test dve)

@@ -1,5 +1,5 @@
 // The dark rectangle flight (rectangle_flight_dark, 60 s, 640 x 480, the file's seed) flown on
-// the estimate twice through `dve run`: with the multimodal front end the scenario sets
+// the estimate twice through RunScenario: with the multimodal front end the scenario sets
 // (gamma 0.5), which must meet every criterion, and with the same scenario made vision-only
 // (gamma 1), which must not. Both at once show the harness tells the two estimators apart.
 #include <gmock/gmock.h>
@@ -8,45 +8,45 @@
 #include <filesystem>
 #include <string>
 
+#include "sim/run/run_scenario.h"
 #include "sim/scenario/scenario_yaml.h"
-#include "tests/test_utilities/run_dve.h"
 
 namespace dve {
 namespace {
 
-using ::testing::HasSubstr;
-using testing::RunDve;
-using testing::WriteTemporaryFile;
+RunResult RunInto(const Scenario& scenario, const std::string& name) {
+  RunOptions options;
+  options.out_dir = ::testing::TempDir() + name;
+  std::filesystem::remove_all(options.out_dir);
+  return RunScenario(scenario, options);
+}
 
 constexpr const char* kScenario = "scenarios/rectangle_flight_dark.yaml";
-constexpr const char* kCriteria[] = {"ate_rmse_max_m", "final_drift_max_percent",
-                                     "tracking_rms_max_m", "no_divergence"};
+constexpr const char* kCriteria[] = {"tracking_rms_max_m", "ate_rmse_max_m",
+                                     "final_drift_max_percent", "no_divergence"};
 
 TEST(DarkFlightComparisonTest, MultimodalEstimatorMeetsEveryCriterion) {
-  ASSERT_DOUBLE_EQ(LoadScenarioFile(kScenario).estimator.features.selection.gamma, 0.5);
-  const std::string out = ::testing::TempDir() + "dark_flight_multimodal";
-  std::filesystem::remove_all(out);
-  const auto result = RunDve(std::string("run ") + kScenario + " --out " + out);
-  EXPECT_EQ(result.exit_code, 0) << result.output;
-  for (const char* criterion : kCriteria) {
-    EXPECT_THAT(result.output, HasSubstr(std::string("PASS ") + criterion + ":")) << criterion;
+  const Scenario scenario = LoadScenarioFile(kScenario);
+  ASSERT_DOUBLE_EQ(scenario.estimator.features.selection.gamma, 0.5);
+  const RunResult result = RunInto(scenario, "dark_flight_multimodal");
+  EXPECT_EQ(result.outcome, RunOutcome::kPass) << result.reason;
+  ASSERT_EQ(result.criteria.size(), std::size(kCriteria));
+  for (std::size_t i = 0; i < result.criteria.size(); ++i) {
+    EXPECT_EQ(result.criteria[i].name, kCriteria[i]);
+    EXPECT_TRUE(result.criteria[i].passed) << kCriteria[i] << ": " << result.criteria[i].measured;
   }
 }
 
 TEST(DarkFlightComparisonTest, VisionOnlyEstimatorFailsTheSameFlight) {
   Scenario vision_only = LoadScenarioFile(kScenario);
   vision_only.estimator.features.selection.gamma = 1.0;
-  const std::string scenario =
-      WriteTemporaryFile("dark_flight_vision_only.yaml", ScenarioToYaml(vision_only));
-  const std::string out = ::testing::TempDir() + "dark_flight_vision_only";
-  std::filesystem::remove_all(out);
-  const auto result = RunDve("run " + scenario + " --out " + out);
-  EXPECT_EQ(result.exit_code, 1) << result.output;
+  const RunResult result = RunInto(vision_only, "dark_flight_vision_only");
   // Without depth keypoints nothing is tracked in the dark: the filter runs on the IMU alone
-  // until its uncertainty explodes, and the position criteria fail with it.
-  for (const char* criterion : {"ate_rmse_max_m", "tracking_rms_max_m", "no_divergence"}) {
-    EXPECT_THAT(result.output, HasSubstr(std::string("FAIL ") + criterion + ":")) << criterion;
-  }
+  // until its uncertainty explodes (or its estimate strays beyond outcome.lost_error_m), and
+  // the run stops there.
+  EXPECT_TRUE(result.outcome == RunOutcome::kDiverged || result.outcome == RunOutcome::kLost)
+      << OutcomeName(result.outcome) << ": " << result.reason;
+  EXPECT_LT(result.end_t_s, vision_only.duration_s);
 }
 
 }  // namespace

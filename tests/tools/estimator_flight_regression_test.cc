@@ -1,9 +1,9 @@
 // CI runs of the paper's flight, the default scenario (rectangle_flight_lowlight) flown on the
-// estimate through `dve run`:
+// estimate:
 //  - as it stands (60 s, 640 x 480, seed 1), which must pass every criterion of the scenario:
 //    the regression that fails CI when the estimator gets worse;
-//  - shortened and at reduced resolution, which checks the outputs and the --video MP4 and that
-//    the exit code is the verdict of the printed criteria (its 14 s are too short for the drift
+//  - shortened and at reduced resolution through `dve run`, which checks the outputs and the
+//    --video MP4 and that the exit code is the verdict of result.json (its 14 s are too short for the drift
 //    criterion, measured 1.61 % against 1.5 %, so this one is expected to fail them).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,6 +15,7 @@
 
 #include <opencv2/videoio.hpp>
 
+#include "sim/run/run_scenario.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tests/test_utilities/run_dve.h"
 
@@ -37,14 +38,19 @@ Scenario Reduced() {
 }
 
 TEST(EstimatorFlightRegressionTest, DefaultScenarioPassesEveryCriterion) {
-  const std::string out = ::testing::TempDir() + "estimator_flight_default";
-  std::filesystem::remove_all(out);
-  const auto result = RunDve("run scenarios/rectangle_flight_lowlight.yaml --out " + out);
-  EXPECT_EQ(result.exit_code, 0) << result.output;
-  for (const char* criterion : {"ate_rmse_max_m", "final_drift_max_percent",
-                                "tracking_rms_max_m", "no_divergence"}) {
-    EXPECT_THAT(result.output, HasSubstr(std::string("PASS ") + criterion + ":")) << criterion;
+  RunOptions options;
+  options.out_dir = ::testing::TempDir() + "estimator_flight_default";
+  std::filesystem::remove_all(options.out_dir);
+  const RunResult result =
+      RunScenario(LoadScenarioFile("scenarios/rectangle_flight_lowlight.yaml"), options);
+  EXPECT_EQ(result.outcome, RunOutcome::kPass) << result.reason;
+  std::vector<std::string> names;
+  for (const CriterionResult& c : result.criteria) {
+    names.push_back(c.name);
+    EXPECT_TRUE(c.passed) << c.name << ": " << c.measured;
   }
+  EXPECT_THAT(names, ::testing::ElementsAre("tracking_rms_max_m", "ate_rmse_max_m",
+                                            "final_drift_max_percent", "no_divergence"));
 }
 
 TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCriteria) {
@@ -52,8 +58,9 @@ TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCr
   std::filesystem::remove_all(out);
   const std::string scenario = WriteTemporaryFile("lowlight_ci.yaml", ScenarioToYaml(Reduced()));
   const auto result = RunDve("run " + scenario + " --video --out " + out);
-  const bool any_failed = result.output.find("FAIL ") != std::string::npos;
-  EXPECT_EQ(result.exit_code, any_failed ? 1 : 0) << result.output;
+  std::ifstream result_file(out + "/result.json");
+  const nlohmann::json run_result = nlohmann::json::parse(result_file);
+  EXPECT_EQ(result.exit_code, run_result["outcome"] == "pass" ? 0 : 1) << result.output;
   EXPECT_THAT(result.output, HasSubstr("estimator_fed_flight"));
   for (const char* criterion : {"ate_rmse_max_m", "final_drift_max_percent",
                                 "tracking_rms_max_m", "no_divergence"}) {

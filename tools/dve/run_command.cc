@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -90,6 +91,7 @@ int Run(const RunCommandOptions& options) {
       std::cerr << "dve run: --video needs an estimator run (control.feedback: estimate)\n";
       return kExitBadInput;
     }
+    std::filesystem::create_directories(run.out_dir);  // the video opens before the run starts
     video = std::make_unique<RunVideo>(run.out_dir + "/onboard.mp4", scenario.rates.camera_hz,
                                        IntrinsicsFor(scenario.render));
     run.frame_observer = [&video](const RgbdFrame& frame, const FeatureList& detections,

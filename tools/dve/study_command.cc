@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +17,8 @@
 
 namespace dve::cli {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 struct StudyOptions {
   std::string study_file;
@@ -100,11 +103,16 @@ int Study(const StudyOptions& options) {
             << (sharded ? ", shard " + options.shard + " of them: " + std::to_string(runs.size())
                         : std::string())
             << ", " << runner.jobs << " at a time, into " << out << std::endl;
+  const Clock::time_point start = Clock::now();
   const StudyRunCounts counts = RunStudyRuns(plan, manifest, runs, runner);
   progress.Finish();
+  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   std::cout << "ran " << counts.ran << " runs (" << counts.process_failed
-            << " ended as timeout or error), " << counts.already_done
-            << " were already done" << std::endl;
+            << " ended as timeout or error), " << counts.already_done << " were already done";
+  if (counts.ran > 0) {
+    std::printf("; %.1f s wall, %.1f runs per hour", wall_s, 3600.0 * counts.ran / wall_s);
+  }
+  std::cout << std::endl;
   if (sharded) {
     std::cout << "shard " << options.shard << " done; `dve study report " << out
               << "` aggregates once every shard is\n";
