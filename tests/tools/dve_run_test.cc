@@ -38,6 +38,29 @@ TEST(DveRunTest, FliesAScenarioAndWritesItsRunDirectory) {
   std::ifstream resolved(out + "/scenario.yaml");
   const std::string text((std::istreambuf_iterator<char>(resolved)), {});
   EXPECT_THAT(text, HasSubstr("seed: 7"));  // --seed overrides, and the run records it
+  std::ifstream result_file(out + "/result.json");
+  const std::string run_result((std::istreambuf_iterator<char>(result_file)), {});
+  EXPECT_THAT(run_result, HasSubstr("\"outcome\": \"pass\""));
+  EXPECT_THAT(run_result, HasSubstr("\"seed\": 7"));
+}
+
+TEST(DveRunTest, SetOverridesAKeyAndQuietPrintsNothing) {
+  const std::string out = ::testing::TempDir() + "dve_run_set";
+  const std::string scenario = WriteTemporaryFile(
+      "run_set.yaml", Hover("[0, 0, 1.2]", "pass_criteria: {tracking_rms_max_m: 0.5}\n"));
+  const auto result =
+      RunDve("run " + scenario + " --set duration_s=1.5 --set seed=3 --quiet --out " + out);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(result.output, "");
+  std::ifstream result_file(out + "/result.json");
+  const std::string run_result((std::istreambuf_iterator<char>(result_file)), {});
+  EXPECT_THAT(run_result, HasSubstr("\"end_t_s\": 1.5"));
+  EXPECT_THAT(run_result, HasSubstr("\"seed\": 3"));
+  EXPECT_THAT(run_result, HasSubstr("\"duration_s=1.5\""));
+  const auto misspelt = RunDve("run " + scenario + " --set duration=1.5 --out " + out + "_bad");
+  EXPECT_EQ(misspelt.exit_code, 2);
+  EXPECT_THAT(misspelt.output, HasSubstr("override duration=1.5: unknown key 'duration' "
+                                         "(did you mean 'duration_s'?)"));
 }
 
 TEST(DveRunTest, FailedCriteriaExitOne) {
@@ -47,6 +70,7 @@ TEST(DveRunTest, FailedCriteriaExitOne) {
   const auto result = RunDve("run " + scenario + " --out " + ::testing::TempDir() + "dve_run_fail");
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_THAT(result.output, HasSubstr("FAIL tracking_rms_max_m"));
+  EXPECT_THAT(result.output, HasSubstr("outcome: criteria_missed at 2.00 s: tracking_rms_max_m"));
 }
 
 TEST(DveRunTest, BadScenarioExitsTwoNamingTheKey) {
