@@ -107,6 +107,9 @@ class ClosedLoop {
   /// Stages, rates, frames and seed, as printed at start.
   std::string Wiring() const;
   const std::string& variant() const { return variant_; }
+  /// True for the flight variants (the plant flown by the controller), false for a path
+  /// carried by hand.
+  bool flies() const { return !path_.has_value(); }
 
   /// Called with every camera frame after the estimator's update (estimator runs only): the
   /// frame, the front end's detections and the estimator. For `dve run --video`.

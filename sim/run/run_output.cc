@@ -98,7 +98,7 @@ void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResu
   metrics["final_drift_percent"] = score.posyaw.drift.final_error_percent;
   metrics["final_drift_m"] = score.posyaw.drift.final_error_m;
   metrics["distance_travelled_m"] = score.posyaw.drift.distance_travelled_m;
-  if (loop.variant() != "handheld_path") {
+  if (loop.flies()) {
     metrics["tracking_rms_m"] = s.tracking_rms_m;
     metrics["tracking_max_m"] = s.tracking_max_m;
   }
@@ -142,7 +142,7 @@ void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResu
       {"outcome", std::string(OutcomeName(result.outcome)) +
                       (result.reason.empty() ? "" : " (" + result.reason + ")"),
        "", result.passed()}};
-  if (loop.variant() != "handheld_path") {
+  if (loop.flies()) {
     report.metrics.push_back({"tracking RMS [m]", Fixed(s.tracking_rms_m, 4), "", true});
   }
   for (const CriterionResult& c : criteria) {

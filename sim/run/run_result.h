@@ -30,6 +30,7 @@ struct RunDiagnostics {
   double wall_s = 0.0;  ///< wall time of the stepping [s]
   long audited_feature_frames = 0;  ///< track audit: tracked feature-frames checked
   long off_feature_frames = 0;      ///< ... of which more than 3 px off
+  bool flies = false;               ///< a flight, not a path carried by hand
   bool has_estimate = false;        ///< the run had an estimator, and its estimate was scored
   double ate_rmse_m = 0.0, ate_unaligned_rmse_m = 0.0, final_drift_percent = 0.0;
 };

@@ -102,7 +102,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   result.end_t_s = s.simulated_s;
   result.reason = s.stop != EarlyStop::kNone ? s.stop_reason : MissedCriteria(result.criteria);
   result.duration_s = scenario.duration_s;
-  const bool flight = loop->variant() != "handheld_path";
+  const bool flight = loop->flies();
+  d.flies = flight;
   RunMetrics& m = result.metrics;
   m.tracking_rms_m = flight ? s.tracking_rms_m : kNaN;
   m.distance_travelled_m = s.path_length_m;

@@ -40,7 +40,7 @@ void PrintResult(const RunResult& result) {
               "control %.2f s, physics %.2f s, other %.2f s\n",
               t.render_s, t.sensors_s, t.front_end_s, t.filter_s, t.control_s, t.physics_s,
               d.wall_s - parts);
-  if (result.variant != "handheld_path") {
+  if (d.flies) {
     std::printf("tracking error: %.4f m RMS, %.4f m max; max |roll| %.2f deg, |pitch| %.2f deg\n",
                 s.tracking_rms_m, s.tracking_max_m, s.max_abs_roll_rad * 180.0 / M_PI,
                 s.max_abs_pitch_rad * 180.0 / M_PI);
