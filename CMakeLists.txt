@@ -26,6 +26,8 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(nanoflann REQUIRED)
 
 include(cmake/dve_testing.cmake)
 include(cmake/dve_dependency_rules.cmake)
@@ -47,6 +49,7 @@ set(DVE_LIBRARY_FOLDERS
   sim/control
   sim/loop
   sim/eval
+  sim/mapping
   sim/dataset
   sim/study
   tools)

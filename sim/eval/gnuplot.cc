@@ -63,16 +63,21 @@ void AppendPanel(const PlotPanel& panel, int panel_index, std::ostringstream& sc
 
 void RenderPng(const std::vector<PlotPanel>& panels, const std::string& png_path, int width_px,
                int panel_height_px) {
-  const std::string temporary = png_path + ".partial.png";
   std::ostringstream script;
-  script << "set terminal pngcairo size " << width_px << ","
-         << panel_height_px * int(panels.size()) << " font 'sans,10'\n"
-         << "set output " << Quoted(temporary) << "\n"
-         << "set grid\nset key outside right top\n";
+  script << "set grid\nset key outside right top\n";
   if (panels.size() > 1) script << "set multiplot layout " << panels.size() << ",1\n";
   for (std::size_t p = 0; p < panels.size(); ++p) AppendPanel(panels[p], int(p), script);
   if (panels.size() > 1) script << "unset multiplot\n";
-  script << "set output\n";
+  RenderScriptPng(script.str(), png_path, width_px, panel_height_px * int(panels.size()));
+}
+
+void RenderScriptPng(const std::string& commands, const std::string& png_path, int width_px,
+                     int height_px) {
+  const std::string temporary = png_path + ".partial.png";
+  std::ostringstream script;
+  script << "set terminal pngcairo size " << width_px << "," << height_px << " font 'sans,10'\n"
+         << "set output " << Quoted(temporary) << "\n"
+         << commands << "set output\n";
 
   // gnuplot's complaints go to a file beside the figure, so the error can quote them.
   const std::string log_path = png_path + ".gnuplot.log";

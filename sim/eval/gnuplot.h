@@ -28,4 +28,10 @@ struct PlotPanel {
 void RenderPng(const std::vector<PlotPanel>& panels, const std::string& png_path,
                int width_px = 900, int panel_height_px = 600);
 
+/// Runs gnuplot `commands` (everything after the terminal and output settings, each line ending
+/// in a newline) into a width_px x height_px PNG, through a temporary file, with the errors of
+/// RenderPng. For figures the panels above cannot draw (3-D point clouds).
+void RenderScriptPng(const std::string& commands, const std::string& png_path, int width_px,
+                     int height_px);
+
 }  // namespace dve::eval

@@ -261,11 +261,28 @@ void ClosedLoop::SenseAndEstimate() {
       frame_observer_(frame, estimate_feedback_->last_detections(),
                       estimate_feedback_->estimator());
     }
+    if (depth_observer_) depth_observer_(ObserveDepthOf(frame));
     if (recorder_) {
       recorder_->RecordFrame(record.update.frame, record.mean_grey, record.render_mean_grey,
                              record.audit);
     }
   }
+}
+
+DepthObservation ClosedLoop::ObserveDepthOf(const RgbdFrame& frame) const {
+  const TruthState& truth = plant_.Truth();
+  const StateEstimate estimate = feedback_->Current();
+  const Eigen::Isometry3d X_WB_true = Eigen::Translation3d(truth.p_WB) * truth.q_WB;
+  const Eigen::Isometry3d X_WB_estimate = Eigen::Translation3d(estimate.p_WB) * estimate.q_WB;
+  DepthObservation o;
+  o.t = frame.t;
+  o.intrinsics = frame.intrinsics;
+  o.depth_m = frame.depth;
+  o.true_depth_m = sensors_->last_true_depth();
+  o.X_WC_true = sensors_->CameraPose();
+  o.X_WC_estimate = X_WB_estimate * (X_WB_true.inverse() * o.X_WC_true);
+  o.estimate_diverged = estimate_feedback_->estimator().divergence().diverged;
+  return o;
 }
 
 void ClosedLoop::Step() {

@@ -68,6 +68,19 @@ struct FrameRecord {
   TrackAuditStats audit;          ///< tracked features against their true landmarks
 };
 
+/// One camera frame's depth and the camera poses it was seen from, for map building
+/// (estimator runs only, sim/mapping).
+struct DepthObservation {
+  TimeNs t = 0;                  ///< frame time [ns]
+  CameraIntrinsics intrinsics;   ///< of both depth images, registered to the colour camera
+  cv::Mat depth_m;               ///< D435 depth the estimator received, CV_32FC1 [m], 0 = none
+  cv::Mat true_depth_m;          ///< noise-free render depth, same layout
+  /// C in W from the estimate after this frame's update, through the true mounting X_BC.
+  Eigen::Isometry3d X_WC_estimate = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();  ///< C in W from the plant
+  bool estimate_diverged = false;  ///< the estimator has declared divergence (it stopped)
+};
+
 /// The closed loop: one ordered step per physics tick (DESIGN.md "The closed loop").
 ///   1. the plant applies the command held from the last control tick (through the attitude
 ///      loop at the physics rate) and advances one tick; kinematic variants place the body on
@@ -113,6 +126,10 @@ class ClosedLoop {
   using FrameObserver =
       std::function<void(const RgbdFrame&, const FeatureList& detections, const Estimator&)>;
   void ObserveFrames(FrameObserver observer) { frame_observer_ = std::move(observer); }
+  /// Called with every camera frame's depth and camera poses after the estimator's update
+  /// (estimator runs only). For the run's maps.
+  using DepthObserver = std::function<void(const DepthObservation&)>;
+  void ObserveDepth(DepthObserver observer) { depth_observer_ = std::move(observer); }
 
   /// One physics tick through stages 1-4.
   void Step();
@@ -139,6 +156,7 @@ class ClosedLoop {
   /// the position and attitude controllers (shared by the flight variants).
   void StartFlight();
   void AttachEstimator();
+  DepthObservation ObserveDepthOf(const RgbdFrame& frame) const;
   std::string SensorWiring() const;   // onboard sensors and the estimator, started from the truth
 
   Scenario scenario_;
@@ -164,6 +182,7 @@ class ClosedLoop {
   Schedule camera_schedule_;
   std::vector<FrameRecord> frames_;
   FrameObserver frame_observer_;
+  DepthObserver depth_observer_;
   TrackAudit track_audit_;
   // Hand-held runs.
   std::optional<HandheldPath> path_;

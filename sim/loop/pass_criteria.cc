@@ -51,6 +51,13 @@ std::vector<CriterionResult> CheckPassCriteria(const Scenario& scenario,
                        Format(c.final_drift_max_percent, "%"),
                        estimate && estimate->final_drift_percent <= c.final_drift_max_percent});
   }
+  if (c.map_accuracy_p90_max_m > 0.0) {
+    const bool has_map = estimate && estimate->has_map;
+    results.push_back({"map_accuracy_p90_max_m",
+                       has_map ? Format(estimate->map_accuracy_p90_m, "m") : "no map",
+                       Format(c.map_accuracy_p90_max_m, "m"),
+                       has_map && estimate->map_accuracy_p90_m <= c.map_accuracy_p90_max_m});
+  }
   if (c.no_divergence) {
     results.push_back({"no_divergence",
                        !estimate        ? "no estimate"

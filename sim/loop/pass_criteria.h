@@ -20,6 +20,8 @@ struct CriterionResult {
 struct EstimateScore {
   double ate_rmse_m = 0.0;            ///< posyaw-aligned ATE RMSE [m]
   double final_drift_percent = 0.0;   ///< posyaw-aligned final error / distance [%]
+  bool has_map = false;               ///< the run built a non-empty map and scored it
+  double map_accuracy_p90_m = 0.0;    ///< estimated map -> reference map, 90th percentile [m]
 };
 
 /// The criteria the scenario sets (bounds of 0 and `false` flags are not checked). Estimator

@@ -16,6 +16,9 @@ struct PassCriteriaConfig {
   double final_drift_max_percent = 0.0;
   /// Estimator-fed runs: the estimator never declared divergence.
   bool no_divergence = false;
+  /// Estimator-fed runs with mapping: 90th percentile of the estimated map's accuracy, the
+  /// distance from each of its voxels to the nearest voxel of the reference map [m].
+  double map_accuracy_p90_max_m = 0.0;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -25,12 +28,14 @@ struct PassCriteriaConfig {
     a.Field("ate_rmse_max_m", ate_rmse_max_m);
     a.Field("final_drift_max_percent", final_drift_max_percent);
     a.Field("no_divergence", no_divergence);
+    a.Field("map_accuracy_p90_max_m", map_accuracy_p90_max_m);
   }
   void Validate() const {
     RequireAtLeast("tracking_rms_max_m", tracking_rms_max_m, 0.0);
     RequireAtLeast("tracking_error_max_m", tracking_error_max_m, 0.0);
     RequireAtLeast("ate_rmse_max_m", ate_rmse_max_m, 0.0);
     RequireAtLeast("final_drift_max_percent", final_drift_max_percent, 0.0);
+    RequireAtLeast("map_accuracy_p90_max_m", map_accuracy_p90_max_m, 0.0);
   }
 };
 

@@ -69,6 +69,11 @@ void Scenario::Validate() const {
   ValidateNested("reference", reference);
   ValidateNested("pass_criteria", pass_criteria);
   ValidateNested("estimator", estimator);
+  ValidateNested("mapping", mapping);
+  if (pass_criteria.map_accuracy_p90_max_m > 0.0 && !mapping.enabled) {
+    throw ConfigError("pass_criteria.map_accuracy_p90_max_m",
+                      "needs mapping.enabled: true (the run builds no map to score)");
+  }
 }
 
 }  // namespace dve

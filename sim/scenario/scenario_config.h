@@ -9,6 +9,7 @@
 #include "sim/scenario/camera_noise_config.h"
 #include "sim/scenario/depth_noise_config.h"
 #include "sim/scenario/imu_config.h"
+#include "sim/scenario/mapping_config.h"
 #include "sim/scenario/pass_criteria_config.h"
 #include "sim/scenario/rates_config.h"
 #include "sim/scenario/reference_config.h"
@@ -47,6 +48,7 @@ struct Scenario {
   ReferenceConfig reference;
   PassCriteriaConfig pass_criteria;
   EstimatorConfig estimator;
+  MappingConfig mapping;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -62,6 +64,7 @@ struct Scenario {
     a.Field("reference", reference);
     a.Field("pass_criteria", pass_criteria);
     a.Field("estimator", estimator);
+    a.Field("mapping", mapping);
   }
   void Validate() const;
 };

@@ -29,3 +29,7 @@ dve_test(dark_flight_comparison_test dark_flight_comparison_test.cc
          LIBS dve_scenario dve_test_utilities LABELS scenario)
 target_compile_definitions(dark_flight_comparison_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(dark_flight_comparison_test dve)
+dve_test(run_map_test run_map_test.cc LIBS dve_scenario dve_test_utilities nlohmann_json::nlohmann_json
+         LABELS scenario)
+target_compile_definitions(run_map_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(run_map_test dve)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/loop/closed_loop.h"
+#include "sim/mapping/run_maps.h"
 #include "sim/render/renderer.h"
 #include "sim/loop/pass_criteria.h"
 #include "sim/scenario/scenario_yaml.h"
@@ -26,6 +27,10 @@ struct RunOptions {
   std::string out;
   bool video = false;
 };
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 int Run(const RunOptions& options) {
   cv::setNumThreads(1);  // determinism: no OpenCV worker threads in a run
@@ -53,6 +58,16 @@ int Run(const RunOptions& options) {
     });
   }
 
+  std::unique_ptr<mapping::RunMaps> maps;
+  if (scenario.mapping.enabled && loop->estimator() != nullptr) {
+    maps = std::make_unique<mapping::RunMaps>(scenario.mapping);
+    loop->ObserveDepth([&maps](const DepthObservation& o) {
+      // A diverged estimator has stopped: its frozen pose says nothing about the map.
+      if (o.estimate_diverged) return;
+      maps->Insert(o.depth_m, o.true_depth_m, o.intrinsics, o.X_WC_estimate, o.X_WC_true);
+    });
+  }
+
   const auto start = std::chrono::steady_clock::now();
   loop->Run();
   const double wall_s =
@@ -63,12 +78,13 @@ int Run(const RunOptions& options) {
   std::printf("simulated %.3f s in %.3f s wall: %.2fx real time\n", s.simulated_s, wall_s,
               s.simulated_s / wall_s);
   const LoopTiming& t = loop->timing();
+  const double mapping_s = maps ? maps->insert_wall_s() : 0.0;
   const double parts = t.physics_s + t.render_s + t.sensors_s + t.front_end_s + t.filter_s +
-                       t.control_s;
+                       t.control_s + mapping_s;
   std::printf("time: render %.2f s, sensor models %.2f s, front end %.2f s, filter %.2f s, "
-              "control %.2f s, physics %.2f s, other %.2f s\n",
+              "control %.2f s, physics %.2f s, mapping %.2f s, other %.2f s\n",
               t.render_s, t.sensors_s, t.front_end_s, t.filter_s, t.control_s, t.physics_s,
-              wall_s - parts);
+              mapping_s, wall_s - parts);
   if (loop->variant() != "handheld_path") {
     std::printf("tracking error: %.4f m RMS, %.4f m max; max |roll| %.2f deg, |pitch| %.2f deg\n",
                 s.tracking_rms_m, s.tracking_max_m, s.max_abs_roll_rad * 180.0 / M_PI,
@@ -102,9 +118,30 @@ int Run(const RunOptions& options) {
                 "than 3 px off\n",
                 audited, audited > 0 ? 100.0 * static_cast<double>(off) / audited : 0.0);
   }
+  std::optional<mapping::ScoredMaps> scored_maps;
+  if (maps && score) {
+    const auto map_start = std::chrono::steady_clock::now();
+    scored_maps = maps->Score();
+    const double score_s = SecondsSince(map_start);
+    maps->Write(*scored_maps, out);
+    const mapping::MapMetrics& m = scored_maps->comparison.metrics;
+    score->criteria.has_map = m.accuracy.count > 0;  // an empty map has no accuracy to pass
+    score->criteria.map_accuracy_p90_m = m.accuracy.p90_m;
+    std::printf("map: %zu voxels estimated, %zu reference (%.3f m); accuracy median %.4f m, "
+                "p90 %.4f m, %.1f %% within 2 voxels; completeness median %.4f m, p90 %.4f m, "
+                "%.1f %% within 2 voxels\n",
+                m.estimate_voxels, m.reference_voxels, m.voxel_m, m.accuracy.median_m,
+                m.accuracy.p90_m, 100.0 * m.accuracy.within_2_voxels, m.completeness.median_m,
+                m.completeness.p90_m, 100.0 * m.completeness.within_2_voxels);
+    std::printf("map time: fusing %.2f s (in the run), scoring %.2f s, files and figure %.2f s\n",
+                maps->insert_wall_s(), score_s, SecondsSince(map_start) - score_s);
+  }
   const std::vector<CriterionResult> criteria =
       CheckPassCriteria(scenario, s, score ? &score->criteria : nullptr);
-  if (score) WriteRunOutput(scenario, *loop, *score, criteria, out);
+  if (score) {
+    WriteRunOutput(scenario, *loop, *score, criteria, out,
+                   scored_maps ? &*scored_maps : nullptr);
+  }
   bool passed = true;
   for (const CriterionResult& c : criteria) {
     std::printf("%s %s: %s (limit %s)\n", c.passed ? "PASS" : "FAIL", c.name.c_str(),

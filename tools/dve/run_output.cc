@@ -1,5 +1,6 @@
 #include "tools/dve/run_output.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -68,6 +69,27 @@ void DrawLight(const std::vector<FrameRecord>& frames, const std::string& png) {
   eval::RenderPng({panel}, png, 900, 450);
 }
 
+nlohmann::ordered_json DistancesJson(const mapping::DistanceStatistics& d) {
+  // Infinite distances (nothing to compare with) become null.
+  const auto finite = [](double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+  };
+  return {{"count", d.count},
+          {"mean_m", finite(d.mean_m)},
+          {"median_m", finite(d.median_m)},
+          {"p90_m", finite(d.p90_m)},
+          {"max_m", finite(d.max_m)},
+          {"within_2_voxels", d.within_2_voxels}};
+}
+
+nlohmann::ordered_json MapJson(const mapping::MapMetrics& m) {
+  return {{"voxel_m", m.voxel_m},
+          {"estimate_voxels", m.estimate_voxels},
+          {"reference_voxels", m.reference_voxels},
+          {"accuracy", DistancesJson(m.accuracy)},
+          {"completeness", DistancesJson(m.completeness)}};
+}
+
 }  // namespace
 
 RunScore ScoreRun(const std::string& run_dir) {
@@ -83,7 +105,8 @@ RunScore ScoreRun(const std::string& run_dir) {
 }
 
 void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunScore& score,
-                    const std::vector<CriterionResult>& criteria, const std::string& run_dir) {
+                    const std::vector<CriterionResult>& criteria, const std::string& run_dir,
+                    const mapping::ScoredMaps* maps) {
   const LoopSummary& s = loop.summary();
   nlohmann::ordered_json metrics;
   metrics["scenario"] = scenario.name;
@@ -104,6 +127,7 @@ void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunS
   metrics["divergence_reason"] = s.divergence_reason;
   metrics["camera_frames"] = s.camera_frames;
   metrics["posyaw"] = nlohmann::ordered_json::parse(eval::ScoreToJson(score.posyaw));
+  if (maps) metrics["map"] = MapJson(maps->comparison.metrics);
   nlohmann::ordered_json pass = nlohmann::ordered_json::array();
   for (const CriterionResult& c : criteria) {
     pass.push_back({{"name", c.name}, {"measured", c.measured}, {"limit", c.limit},
@@ -139,6 +163,16 @@ void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunS
   if (loop.variant() != "handheld_path") {
     report.metrics.push_back({"tracking RMS [m]", Fixed(s.tracking_rms_m, 4), "", true});
   }
+  if (maps) {
+    const mapping::MapMetrics& m = maps->comparison.metrics;
+    report.metrics.push_back({"map accuracy median / p90 [m]",
+                              Fixed(m.accuracy.median_m, 4) + " / " + Fixed(m.accuracy.p90_m, 4),
+                              "", true});
+    report.metrics.push_back({"map completeness median / p90 [m]",
+                              Fixed(m.completeness.median_m, 4) + " / " +
+                                  Fixed(m.completeness.p90_m, 4),
+                              "", true});
+  }
   for (const CriterionResult& c : criteria) {
     report.metrics.push_back({"criterion " + c.name, c.measured, c.limit, c.passed});
   }
@@ -146,6 +180,11 @@ void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunS
                     {"axis_error.png", "Position error per axis over time (Fig. 6)"},
                     {"features.png", "Features used per frame by modality"},
                     {"light.png", "Light level along the path"}};
+  if (maps) {
+    report.figures.push_back(
+        {"map_estimate.png", "Estimated map: top and oblique views by height and by error "
+                             "(map_estimate.ply / .bt; reference: map_reference.*)"});
+  }
   WriteText(run_dir + "/report.html", eval::RenderHtmlReport(report));
 }
 

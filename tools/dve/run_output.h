@@ -6,6 +6,7 @@
 #include "sim/eval/score.h"
 #include "sim/loop/closed_loop.h"
 #include "sim/loop/pass_criteria.h"
+#include "sim/mapping/run_maps.h"
 
 namespace dve::cli {
 
@@ -24,8 +25,10 @@ struct RunScore {
 RunScore ScoreRun(const std::string& run_dir);
 
 /// Writes metrics.json, top_view.png, axis_error.png, features.png, light.png and
-/// report.html into the run directory.
+/// report.html into the run directory; with `maps` (written by RunMaps::Write) also their
+/// metrics ("map" in metrics.json) and figure.
 void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunScore& score,
-                    const std::vector<CriterionResult>& criteria, const std::string& run_dir);
+                    const std::vector<CriterionResult>& criteria, const std::string& run_dir,
+                    const mapping::ScoredMaps* maps = nullptr);
 
 }  // namespace dve::cli

@@ -158,7 +158,18 @@ INSTANTIATE_TEST_SUITE_P(
         ValidationCase{"sensors:\n  imu:\n    accel_noise_density: -2\n",
                        "bad.yaml:3: sensors.imu.accel_noise_density: must be >= 0, got -2"},
         ValidationCase{"sensors:\n  imu:\n    accel_bias_random_walk: .nan\n",
-                       "bad.yaml:3: sensors.imu.accel_bias_random_walk: must be finite, got nan"}));
+                       "bad.yaml:3: sensors.imu.accel_bias_random_walk: must be finite, got nan"},
+        ValidationCase{"mapping:\n  voxel_m: 0\n",
+                       "bad.yaml:2: mapping.voxel_m: must be in [0.005, 1], got 0"},
+        ValidationCase{"mapping:\n  max_range_m: -6\n",
+                       "bad.yaml:2: mapping.max_range_m: must be in [0.1, 100], got -6"},
+        ValidationCase{"mapping:\n  frame_step: 0\n",
+                       "bad.yaml:2: mapping.frame_step: must be in [1, 1000], got 0"},
+        ValidationCase{"pass_criteria:\n  map_accuracy_p90_max_m: -1\n",
+                       "bad.yaml:2: pass_criteria.map_accuracy_p90_max_m: must be >= 0, got -1"},
+        ValidationCase{"mapping: {enabled: false}\npass_criteria:\n  map_accuracy_p90_max_m: 0.1\n",
+                       "bad.yaml:3: pass_criteria.map_accuracy_p90_max_m: needs mapping.enabled: "
+                       "true"}));
 
 TEST(ScenarioYamlTest, ShippedScenariosLoad) {
   for (const char* path : {"scenarios/rectangle_flight_lowlight.yaml"}) {
