@@ -9,6 +9,8 @@
 namespace dve::mapping {
 namespace {
 
+constexpr double kFloatTolerance = 1e-5;  // relative; float's epsilon is 1.2e-7
+
 // nanoflann's dataset interface over a vector of points.
 struct PointCloud {
   const std::vector<Eigen::Vector3d>& points;
@@ -61,7 +63,10 @@ DistanceStatistics SummarizeDistances(std::vector<double> distances_m, double vo
   s.median_m = Percentile(distances_m, 0.5);
   s.p90_m = Percentile(distances_m, 0.9);
   s.max_m = distances_m.back();
-  const auto within = std::upper_bound(distances_m.begin(), distances_m.end(), 2.0 * voxel_m);
+  // Voxel centres come from OctoMap's float coordinates, so a distance of exactly two voxel
+  // edges may read 1e-7 m above it; the bound allows for that.
+  const double bound_m = 2.0 * voxel_m * (1.0 + kFloatTolerance);
+  const auto within = std::upper_bound(distances_m.begin(), distances_m.end(), bound_m);
   s.within_2_voxels =
       static_cast<double>(within - distances_m.begin()) / static_cast<double>(s.count);
   return s;

@@ -15,7 +15,7 @@ struct DistanceStatistics {
   double median_m = 0.0;
   double p90_m = 0.0;           ///< 90th percentile
   double max_m = 0.0;
-  double within_2_voxels = 0.0; ///< share of distances <= 2 voxel edges, in [0, 1]
+  double within_2_voxels = 0.0; ///< share of distances <= 2 voxel edges (+ 1e-5), in [0, 1]
 };
 
 /// How an estimated map compares with the reference map of the same run, as the standard

@@ -26,12 +26,13 @@ octomap::OcTreeKey Unpacked(std::uint64_t packed) {
 }  // namespace
 
 OccupancyMap::OccupancyMap(double voxel_m, double max_range_m)
-    : voxel_m_(voxel_m),
-      max_range_m_(max_range_m),
-      tree_(std::make_unique<octomap::OcTree>(voxel_m)) {
+    : voxel_m_(voxel_m), max_range_m_(max_range_m) {
   if (!(voxel_m > 0.0) || !(max_range_m > 0.0)) {
-    throw std::invalid_argument("OccupancyMap: voxel size and maximum range must be > 0");
+    throw std::invalid_argument("OccupancyMap: voxel size and maximum range must be > 0, got " +
+                                std::to_string(voxel_m) + " m and " +
+                                std::to_string(max_range_m) + " m");
   }
+  tree_ = std::make_unique<octomap::OcTree>(voxel_m);
 }
 
 OccupancyMap::~OccupancyMap() = default;

@@ -23,8 +23,8 @@ namespace dve::mapping {
 /// subsampling leaves no gaps in a surface. Samples with depth in (0, max_range_m] become
 /// points in W, and every voxel hit by one or more points of the image gets one OctoMap hit
 /// update (OctoMap's own "discretize" rule). Free space is not ray-cast: on this project's CPUs
-/// one 640 x 480 image costs about 0.45 s that way, against a few ms for the hits, so the map
-/// is the fused surface, as a reconstruction benchmark needs.
+/// insertPointCloud took about 0.45 s for one image sampled every 4 px, against about 4 ms for
+/// the hits, so the map is the fused surface, which is what the map error compares.
 class OccupancyMap {
  public:
   OccupancyMap(double voxel_m, double max_range_m);

@@ -38,6 +38,13 @@ TEST(MapErrorTest, StatisticsFollowNumpy) {
   EXPECT_DOUBLE_EQ(s.within_2_voxels, 0.1);  // only 0.1 <= 2 x 0.05
 }
 
+TEST(MapErrorTest, TwoVoxelsInFloatCoordinatesCountAsWithinTwoVoxels) {
+  // 0.05f + 0.05f apart in float is 0.10000000149 m.
+  const double two_voxels_in_float = static_cast<double>(0.05f) * 2.0;
+  EXPECT_GT(two_voxels_in_float, 0.1);
+  EXPECT_DOUBLE_EQ(SummarizeDistances({two_voxels_in_float, 0.1001}, 0.05).within_2_voxels, 0.5);
+}
+
 TEST(MapErrorTest, TheTwoDirectionsSeparateAccuracyFromCompleteness) {
   // The estimate maps half of a reference line (points 4 cm apart) exactly and adds one stray voxel 1 m off.
   std::vector<Eigen::Vector3d> reference, estimate;

@@ -65,7 +65,7 @@ TEST(OccupancyMapTest, AFrontoParallelPlaneFillsOneLayerOfVoxels) {
   EXPECT_EQ(map.images(), 1u);
 }
 
-TEST(OccupancyMapTest, RejectsADepthImageThatDoesNotMatchTheIntrinsics) {
+TEST(OccupancyMapTest, RejectsBadSettingsAndADepthImageThatDoesNotMatchTheIntrinsics) {
   OccupancyMap map(0.05, 6.0);
   const CameraIntrinsics k = SmallCamera();
   EXPECT_THROW(map.InsertDepth(cv::Mat(k.height_px, k.width_px, CV_16UC1), k,
@@ -73,6 +73,8 @@ TEST(OccupancyMapTest, RejectsADepthImageThatDoesNotMatchTheIntrinsics) {
                std::invalid_argument);
   EXPECT_THROW(map.InsertDepth(cv::Mat(10, 10, CV_32FC1), k, Eigen::Isometry3d::Identity()),
                std::invalid_argument);
+  EXPECT_THROW(OccupancyMap(0.0, 6.0), std::invalid_argument);
+  EXPECT_THROW(OccupancyMap(0.05, -1.0), std::invalid_argument);
 }
 
 TEST(OccupancyMapTest, BinaryFileIsAnOctoMapThatReadsBackAndIsReproducible) {
