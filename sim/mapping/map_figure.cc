@@ -14,7 +14,7 @@ namespace dve::mapping {
 namespace {
 
 // gnuplot takes under a second for four views of this many points; the default flight's
-// estimated map has about 220 000 voxels (25 s). Every n-th voxel is drawn.
+// estimated map has about 190 000 voxels, and all of them took 25 s. Every n-th is drawn.
 constexpr std::size_t kMaxFigurePoints = 15000;
 
 // gnuplot draws points in data order: the later point covers the earlier. So the top view by
@@ -59,6 +59,16 @@ void DrawMapViews(const std::vector<Eigen::Vector3d>& points_W,
   if (points_W.size() != error_m.size()) {
     throw std::runtime_error(png_path + ": " + std::to_string(points_W.size()) +
                              " points but " + std::to_string(error_m.size()) + " errors");
+  }
+  const bool any_shown = std::any_of(points_W.begin(), points_W.end(), [&](const auto& p) {
+    return p.z() <= max_height_m;
+  });
+  if (!any_shown) {  // gnuplot refuses to autoscale an empty plot
+    eval::RenderScriptPng("set label 1 " + Quoted(title + ": no voxels to show") +
+                              " at screen 0.5, 0.5 center\nunset border\nunset tics\n"
+                              "plot [0:1] [0:1] 1/0 notitle\n",
+                          png_path, 1400, 1100);
+    return;
   }
   const double full_scale_m = kErrorColourFullScaleVoxels * voxel_m;
   std::ostringstream s;

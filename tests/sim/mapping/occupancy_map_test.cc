@@ -9,6 +9,7 @@
 #include <limits>
 #include <octomap/OcTree.h>
 
+#include "sim/mapping/map_figure.h"
 #include "sim/mapping/map_files.h"
 
 namespace dve::mapping {
@@ -148,6 +149,19 @@ TEST(MapFilesTest, PlyHasTheDeclaredVerticesAndColoursByError) {
   std::memcpy(&missing, vertex1 + kVertexBytes + 15, 4);
   EXPECT_EQ(missing, -1.0f);  // an infinite error is stored as -1
   EXPECT_THROW(WriteErrorPly(path.string(), points, {0.0}, 0.05), std::invalid_argument);
+}
+
+TEST(MapFigureTest, AnEmptyMapStillGetsItsFigure) {
+  // A run whose estimator diverged at once has an empty estimated map; its report must still
+  // be written.
+  const fs::path dir = FreshDirectory("dve_map_figure_test");
+  const fs::path png = dir / "empty.png";
+  DrawMapViews({}, {}, 0.05, 2.0, "Estimated map", png.string());
+  EXPECT_TRUE(fs::exists(png));
+  DrawMapViews({{0, 0, 3.0}}, {0.0}, 0.05, 2.0, "Only a ceiling", png.string());
+  EXPECT_TRUE(fs::exists(png));
+  DrawMapViews({{0, 0, 1.0}, {1, 0, 1.0}}, {0.0, 0.1}, 0.05, 2.0, "Two voxels", png.string());
+  EXPECT_GT(fs::file_size(png), 1000u);
 }
 
 }  // namespace
