@@ -7,6 +7,7 @@
 #include "sim/loop/closed_loop.h"
 #include "sim/loop/pass_criteria.h"
 #include "sim/run/run_result.h"
+#include "sim/mapping/run_maps.h"
 
 namespace dve {
 
@@ -25,8 +26,9 @@ struct RunScore {
 RunScore ScoreRun(const std::string& run_dir);
 
 /// Writes metrics.json, top_view.png, axis_error.png, features.png, light.png and
-/// report.html into the run directory: the score, the outcome and the criteria of `result`.
+/// report.html into the run directory: the score, the outcome and the criteria of `result`;
+/// with `maps` (written by RunMaps::Write) also their metrics ("map" in metrics.json) and figure.
 void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResult& result,
-                    const std::string& run_dir);
+                    const std::string& run_dir, const mapping::ScoredMaps* maps = nullptr);
 
 }  // namespace dve

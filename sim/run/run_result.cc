@@ -40,7 +40,9 @@ std::string RunResultToJson(const RunResult& r) {
                      {"tracking_rms_m", Number(m.tracking_rms_m)},
                      {"max_position_error_m", Number(m.max_position_error_m)},
                      {"distance_travelled_m", Number(m.distance_travelled_m)},
-                     {"track_audit_off_share", Number(m.track_audit_off_share)}};
+                     {"track_audit_off_share", Number(m.track_audit_off_share)},
+                     {"map_accuracy_p90_m", Number(m.map_accuracy_p90_m)},
+                     {"map_completeness_p90_m", Number(m.map_completeness_p90_m)}};
   Json criteria = Json::array();
   for (const CriterionResult& c : r.criteria) {
     criteria.push_back(
@@ -74,6 +76,8 @@ RunResult RunResultFromJson(const std::string& text, const std::string& label) {
     r.metrics.max_position_error_m = NumberOr(m, "max_position_error_m");
     r.metrics.distance_travelled_m = NumberOr(m, "distance_travelled_m");
     r.metrics.track_audit_off_share = NumberOr(m, "track_audit_off_share");
+    r.metrics.map_accuracy_p90_m = NumberOr(m, "map_accuracy_p90_m");
+    r.metrics.map_completeness_p90_m = NumberOr(m, "map_completeness_p90_m");
     for (const Json& c : json.at("criteria")) {
       r.criteria.push_back({c.at("name").get<std::string>(), c.at("measured").get<std::string>(),
                             c.at("limit").get<std::string>(), c.at("passed").get<bool>()});

@@ -6,6 +6,7 @@
 
 #include "sim/loop/closed_loop.h"
 #include "sim/loop/pass_criteria.h"
+#include "sim/mapping/map_error.h"
 #include "sim/run/run_outcome.h"
 
 namespace dve {
@@ -20,6 +21,8 @@ struct RunMetrics {
   double max_position_error_m = 0.0;   ///< largest |p_WB estimate - p_WB true| [m]
   double distance_travelled_m = 0.0;   ///< true path length [m]
   double track_audit_off_share = 0.0;  ///< tracked feature-frames more than 3 px off [0, 1]
+  double map_accuracy_p90_m = 0.0;      ///< estimated map to the reference, 90th percentile [m]
+  double map_completeness_p90_m = 0.0;  ///< reference map to the estimated, 90th percentile [m]
 };
 
 /// What a run measured of itself that differs between equal runs, or is too bulky for the
@@ -33,6 +36,12 @@ struct RunDiagnostics {
   bool flies = false;               ///< a flight, not a path carried by hand
   bool has_estimate = false;        ///< the run had an estimator, and its estimate was scored
   double ate_rmse_m = 0.0, ate_unaligned_rmse_m = 0.0, final_drift_percent = 0.0;
+  // The run's maps (scenario key `mapping`), when it built them.
+  bool has_map = false;
+  mapping::MapMetrics map;
+  double map_fuse_s = 0.0;   ///< wall time fusing depth during the run [s]
+  double map_score_s = 0.0;  ///< wall time scoring the maps after it [s]
+  double map_write_s = 0.0;  ///< wall time writing the map files and figure [s]
 };
 
 /// What one run gave: computed in memory by RunScenario and written as result.json (schema

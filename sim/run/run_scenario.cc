@@ -10,7 +10,8 @@
 #include <stdexcept>
 
 #include "sim/loop/pass_criteria.h"
-#include "sim/run/atomic_file.h"
+#include "sim/mapping/run_maps.h"
+#include "sim/eval/atomic_file.h"
 #include "sim/run/run_output.h"
 #include "sim/scenario/scenario_yaml.h"
 
@@ -55,6 +56,15 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   recorder.WriteText("scenario.yaml", ScenarioToYaml(loop->scenario()));
   if (options.on_start) options.on_start(*loop);
   if (options.frame_observer) loop->ObserveFrames(options.frame_observer);
+  std::unique_ptr<mapping::RunMaps> maps;
+  if (scenario.mapping.enabled && loop->estimator() != nullptr) {
+    maps = std::make_unique<mapping::RunMaps>(scenario.mapping);
+    loop->ObserveDepth([&maps](const DepthObservation& o) {
+      // A diverged estimator has stopped: its frozen pose says nothing about the map.
+      if (o.estimate_diverged) return;
+      maps->Insert(o.depth_m, o.true_depth_m, o.intrinsics, o.X_WC_estimate, o.X_WC_true);
+    });
+  }
 
   const auto start = std::chrono::steady_clock::now();
   const TimeNs end_ns = SecondsToNs(scenario.duration_s);
@@ -92,6 +102,21 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       d.off_feature_frames += f.audit.off;
     }
   }
+  // The maps, scored along the same estimate.
+  std::optional<mapping::ScoredMaps> scored_maps;
+  if (maps && score) {
+    d.map_fuse_s = maps->insert_wall_s();
+    auto map_start = std::chrono::steady_clock::now();
+    scored_maps = maps->Score();
+    d.map_score_s = SecondsSince(map_start);
+    map_start = std::chrono::steady_clock::now();
+    maps->Write(*scored_maps, options.out_dir);
+    d.map_write_s = SecondsSince(map_start);
+    d.has_map = true;
+    d.map = scored_maps->comparison.metrics;
+    score->criteria.has_map = d.map.accuracy.count > 0;  // an empty map has nothing to pass
+    score->criteria.map_accuracy_p90_m = d.map.accuracy.p90_m;
+  }
   result.criteria = CheckPassCriteria(scenario, s, score ? &score->criteria : nullptr);
 
   result.scenario = scenario.name;
@@ -109,6 +134,11 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   m.distance_travelled_m = s.path_length_m;
   m.ate_rmse_m = m.ate_unaligned_rmse_m = m.final_drift_percent = kNaN;
   m.max_position_error_m = m.track_audit_off_share = kNaN;
+  m.map_accuracy_p90_m = m.map_completeness_p90_m = kNaN;
+  if (d.has_map) {
+    m.map_accuracy_p90_m = d.map.accuracy.p90_m;  // infinite (null) for an empty map
+    m.map_completeness_p90_m = d.map.completeness.p90_m;
+  }
   if (loop->estimator() != nullptr) {
     m.max_position_error_m = s.max_position_error_m;
     if (d.audited_feature_frames > 0) {
@@ -121,7 +151,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     d.ate_rmse_m = m.ate_rmse_m = score->posyaw.ate.translation_m.rmse;
     d.ate_unaligned_rmse_m = m.ate_unaligned_rmse_m = score->none.ate.translation_m.rmse;
     d.final_drift_percent = m.final_drift_percent = score->posyaw.drift.final_error_percent;
-    WriteRunOutput(*loop, *score, result, options.out_dir);
+    WriteRunOutput(*loop, *score, result, options.out_dir,
+                   scored_maps ? &*scored_maps : nullptr);
   }
   WriteFileAtomically(options.out_dir + "/result.json", RunResultToJson(result));
   return result;

@@ -70,6 +70,11 @@ void Scenario::Validate() const {
   ValidateNested("pass_criteria", pass_criteria);
   ValidateNested("outcome", outcome);
   ValidateNested("estimator", estimator);
+  ValidateNested("mapping", mapping);
+  if (pass_criteria.map_accuracy_p90_max_m > 0.0 && !mapping.enabled) {
+    throw ConfigError("pass_criteria.map_accuracy_p90_max_m",
+                      "needs mapping.enabled: true (the run builds no map to score)");
+  }
 }
 
 }  // namespace dve

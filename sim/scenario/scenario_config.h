@@ -10,6 +10,7 @@
 #include "sim/scenario/depth_noise_config.h"
 #include "sim/scenario/imu_config.h"
 #include "sim/scenario/outcome_config.h"
+#include "sim/scenario/mapping_config.h"
 #include "sim/scenario/pass_criteria_config.h"
 #include "sim/scenario/rates_config.h"
 #include "sim/scenario/reference_config.h"
@@ -49,6 +50,7 @@ struct Scenario {
   PassCriteriaConfig pass_criteria;
   OutcomeConfig outcome;
   EstimatorConfig estimator;
+  MappingConfig mapping;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -65,6 +67,7 @@ struct Scenario {
     a.Field("pass_criteria", pass_criteria);
     a.Field("outcome", outcome);
     a.Field("estimator", estimator);
+    a.Field("mapping", mapping);
   }
   void Validate() const;
 };

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "sim/run/atomic_file.h"
+#include "sim/eval/atomic_file.h"
 
 namespace dve {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "sim/eval/gnuplot.h"
 #include "sim/eval/html_report.h"
-#include "sim/run/atomic_file.h"
+#include "sim/eval/atomic_file.h"
 
 namespace dve {
 namespace {

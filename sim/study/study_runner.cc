@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "sim/run/atomic_file.h"
+#include "sim/eval/atomic_file.h"
 #include "sim/scenario/world_config.h"
 
 namespace dve {
@@ -74,7 +74,7 @@ RunResult ProcessFailure(const StudyPlan& plan, const PlannedRun& run, RunOutcom
   r.outcome = outcome;
   r.reason = reason;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  r.metrics = {nan, nan, nan, nan, nan, nan, nan};
+  r.metrics = {nan, nan, nan, nan, nan, nan, nan, nan, nan};
   return r;
 }
 

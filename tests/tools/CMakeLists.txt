@@ -33,3 +33,7 @@ add_dependencies(study_command_test dve)
 dve_test(slurm_study_test slurm_study_test.cc LIBS dve_test_utilities LABELS slow)
 target_compile_definitions(slurm_study_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(slurm_study_test dve)
+dve_test(run_map_test run_map_test.cc LIBS dve_scenario dve_test_utilities nlohmann_json::nlohmann_json
+         LABELS scenario)
+target_compile_definitions(run_map_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(run_map_test dve)

@@ -34,12 +34,12 @@ void PrintResult(const RunResult& result) {
   std::printf("simulated %.3f s in %.3f s wall: %.2fx real time\n", s.simulated_s, d.wall_s,
               s.simulated_s / d.wall_s);
   const LoopTiming& t = d.timing;
-  const double parts =
-      t.physics_s + t.render_s + t.sensors_s + t.front_end_s + t.filter_s + t.control_s;
+  const double parts = t.physics_s + t.render_s + t.sensors_s + t.front_end_s + t.filter_s +
+                       t.control_s + d.map_fuse_s;
   std::printf("time: render %.2f s, sensor models %.2f s, front end %.2f s, filter %.2f s, "
-              "control %.2f s, physics %.2f s, other %.2f s\n",
+              "control %.2f s, physics %.2f s, mapping %.2f s, other %.2f s\n",
               t.render_s, t.sensors_s, t.front_end_s, t.filter_s, t.control_s, t.physics_s,
-              d.wall_s - parts);
+              d.map_fuse_s, d.wall_s - parts);
   if (d.flies) {
     std::printf("tracking error: %.4f m RMS, %.4f m max; max |roll| %.2f deg, |pitch| %.2f deg\n",
                 s.tracking_rms_m, s.tracking_max_m, s.max_abs_roll_rad * 180.0 / M_PI,
@@ -64,6 +64,17 @@ void PrintResult(const RunResult& result) {
                 d.audited_feature_frames > 0
                     ? 100.0 * static_cast<double>(d.off_feature_frames) / d.audited_feature_frames
                     : 0.0);
+  }
+  if (d.has_map) {
+    const mapping::MapMetrics& m = d.map;
+    std::printf("map: %zu voxels estimated, %zu reference (%.3f m); accuracy median %.4f m, "
+                "p90 %.4f m, %.1f %% within 2 voxels; completeness median %.4f m, p90 %.4f m, "
+                "%.1f %% within 2 voxels\n",
+                m.estimate_voxels, m.reference_voxels, m.voxel_m, m.accuracy.median_m,
+                m.accuracy.p90_m, 100.0 * m.accuracy.within_2_voxels, m.completeness.median_m,
+                m.completeness.p90_m, 100.0 * m.completeness.within_2_voxels);
+    std::printf("map time: fusing %.2f s (in the run), scoring %.2f s, files and figure %.2f s\n",
+                d.map_fuse_s, d.map_score_s, d.map_write_s);
   }
   for (const CriterionResult& c : result.criteria) {
     std::printf("%s %s: %s (limit %s)\n", c.passed ? "PASS" : "FAIL", c.name.c_str(),

@@ -1,4 +1,4 @@
-#include "sim/run/atomic_file.h"
+#include "sim/eval/atomic_file.h"
 
 #include <unistd.h>
 
