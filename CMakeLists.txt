@@ -16,6 +16,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(DVE_WERROR)
   add_compile_options(-Werror)
 endif()
+include(cmake/dve_sanitizers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d)
@@ -40,6 +41,7 @@ set(DVE_LIBRARY_FOLDERS
   estimator/filter
   estimator
   sim/random
+  sim/output
   sim/scenario
   sim/physics
   sim/render

@@ -2,8 +2,9 @@
 #
 # Declares one GoogleTest executable and registers it with CTest. Labels say which layer a test
 # belongs to: unit (maths, config), component (one module on tiny models), scenario (estimator or
-# loop runs), slow (long statistical runs). Tests run from the repository root so that they can
-# name models and fixtures by their repository paths.
+# loop runs), slow (long statistical runs). Fuzz runs (dve_fuzz_target below) have the label
+# fuzz. Tests run from the repository root so that they can name models and fixtures by their
+# repository paths.
 set(DVE_TEST_LABELS unit component scenario slow)
 
 function(dve_test name)
@@ -24,4 +25,47 @@ function(dve_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
+  if(DVE_SANITIZER_ENVIRONMENT)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${DVE_SANITIZER_ENVIRONMENT}")
+  endif()
+endfunction()
+
+# dve_fuzz_target(<name> <source>... LIBS <lib>... SEEDS <file>...)
+#
+# A fuzz target: <source> defines LLVMFuzzerTestOneInput. In every build it is an executable that
+# runs the files it is given once each (tests/test_utilities/fuzz_replay_main.cc), and the test
+# <name>_regressions (label unit) runs it on the SEEDS and on tests/data/fuzz/<name>/, the inputs
+# that once crashed it. With DVE_FUZZ it is linked with libFuzzer instead, and the test <name>
+# (label fuzz) fuzzes it for DVE_FUZZ_SECONDS from the SEEDS (tools/run-fuzzer).
+function(dve_fuzz_target name)
+  cmake_parse_arguments(F "" "" "LIBS;SEEDS" ${ARGN})
+  if(NOT F_UNPARSED_ARGUMENTS OR NOT F_SEEDS)
+    message(FATAL_ERROR "dve_fuzz_target(${name}): give its sources and SEEDS")
+  endif()
+  if(DVE_FUZZ)
+    add_executable(${name} ${F_UNPARSED_ARGUMENTS})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${name} ${F_UNPARSED_ARGUMENTS}
+                   ${PROJECT_SOURCE_DIR}/tests/test_utilities/fuzz_replay_main.cc)
+  endif()
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+
+  list(TRANSFORM F_SEEDS PREPEND ${PROJECT_SOURCE_DIR}/)
+  file(GLOB regressions CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/fuzz/${name}/*)
+  add_test(NAME ${name}_regressions COMMAND ${name} ${regressions} ${F_SEEDS}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name}_regressions PROPERTIES LABELS unit)
+  if(DVE_FUZZ)
+    add_test(NAME ${name}
+             COMMAND ${PROJECT_SOURCE_DIR}/tools/run-fuzzer $<TARGET_FILE:${name}>
+                     ${DVE_FUZZ_SECONDS} ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzzing ${F_SEEDS}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    math(EXPR timeout_s "${DVE_FUZZ_SECONDS} + 120")
+    set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout_s})
+  endif()
+  if(DVE_SANITIZER_ENVIRONMENT)
+    set_tests_properties(${name}_regressions PROPERTIES ENVIRONMENT "${DVE_SANITIZER_ENVIRONMENT}")
+  endif()
 endfunction()

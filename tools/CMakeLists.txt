@@ -30,7 +30,7 @@ add_executable(dve
   dve/sensor_scene.cc)
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dve PRIVATE dve_scenario dve_render dve_eval dve_loop dve_estimator dve_random
-                      dve_features dve_feature_eval dve_sensors
+                      dve_features dve_feature_eval dve_sensors dve_output
                       CLI11::CLI11 mujoco::mujoco opencv_core opencv_imgcodecs opencv_imgproc opencv_videoio
                       nlohmann_json::nlohmann_json)
 # Tests call the binary by its path; keep it at a predictable place in the build tree.

@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -59,6 +60,18 @@ void AppendPanel(const PlotPanel& panel, int panel_index, std::ostringstream& sc
   script << "\n";
 }
 
+// A PNG ends with its IEND chunk: length 0, "IEND", CRC AE 42 60 82. gnuplot exits 0 even when
+// cairo could not write the whole file (a full disk), so the file itself is checked.
+bool IsCompletePng(const std::string& path) {
+  static const char kTrailer[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xAE', '\x42', '\x60', '\x82'};
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
+  if (!file || file.tellg() < static_cast<std::streamoff>(sizeof kTrailer)) return false;
+  char tail[sizeof kTrailer];
+  file.seekg(-static_cast<std::streamoff>(sizeof kTrailer), std::ios::end);
+  file.read(tail, sizeof tail);
+  return file && std::equal(tail, tail + sizeof tail, kTrailer);
+}
+
 }  // namespace
 
 void RenderPng(const std::vector<PlotPanel>& panels, const std::string& png_path, int width_px,
@@ -91,6 +104,11 @@ void RenderPng(const std::vector<PlotPanel>& panels, const std::string& png_path
         WIFEXITED(status) && WEXITSTATUS(status) == 127
             ? "gnuplot not found: install the Debian package gnuplot-nox (tools/setup does)"
             : "gnuplot failed while drawing " + png_path + ": " + log.str());
+  }
+  if (!IsCompletePng(temporary)) {
+    std::remove(temporary.c_str());
+    throw std::runtime_error("cannot write '" + png_path +
+                             "': gnuplot wrote an incomplete PNG (full disk or file-size limit?)");
   }
   if (std::rename(temporary.c_str(), png_path.c_str()) != 0) {
     std::remove(temporary.c_str());

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -58,15 +59,19 @@ TrajectoryFormat ParseTrajectoryFormat(const std::string& name) {
 Trajectory ReadTrajectory(const std::string& path, TrajectoryFormat format) {
   std::ifstream file(path);
   if (!file) throw std::runtime_error(path + ": cannot open the trajectory file");
+  return ParseTrajectory(file, path, format);
+}
+
+Trajectory ParseTrajectory(std::istream& in, const std::string& source, TrajectoryFormat format) {
   const bool euroc = format == TrajectoryFormat::kEuroc;
   const std::size_t min_columns = 8;
   Trajectory trajectory;
   std::string line;
   int line_number = 0;
-  while (std::getline(file, line)) {
+  while (std::getline(in, line)) {
     ++line_number;
     if (IsBlankOrComment(line)) continue;
-    const std::string where = path + ":" + std::to_string(line_number) + ": ";
+    const std::string where = source + ":" + std::to_string(line_number) + ": ";
     const std::vector<std::string> fields = SplitFields(line, euroc ? ',' : ' ');
     // TUM rows have exactly 8 numbers (as evo requires); EuRoC rows carry velocity and biases
     // after the pose, which are ignored.
@@ -82,9 +87,21 @@ Trajectory ReadTrajectory(const std::string& path, TrajectoryFormat format) {
                                  " is not a finite number: '" + fields[i] + "'");
       }
     }
+    // Parsed in long double for the timestamps' 19 digits; what does not fit the types it goes
+    // into (int64 ns, double) is a corrupt row, not a pose at infinity.
+    for (std::size_t i = 1; i < min_columns; ++i) {
+      if (std::fabs(values[i]) > static_cast<long double>(std::numeric_limits<double>::max())) {
+        throw std::runtime_error(where + "column " + std::to_string(i + 1) +
+                                 " is out of range: '" + fields[i] + "'");
+      }
+    }
+    const long double t_ns = euroc ? values[0] : values[0] * 1e9L;
+    if (std::fabs(t_ns) >= 9.2e18L) {
+      throw std::runtime_error(where + "timestamp out of range (beyond +-292 years in ns): '" +
+                               fields[0] + "'");
+    }
     StampedPose pose;
-    pose.t = euroc ? static_cast<TimeNs>(std::llround(values[0]))
-                   : static_cast<TimeNs>(std::llround(values[0] * 1e9L));
+    pose.t = static_cast<TimeNs>(std::llround(t_ns));
     pose.p_WB = Eigen::Vector3d(double(values[1]), double(values[2]), double(values[3]));
     pose.q_WB = euroc ? Eigen::Quaterniond(double(values[4]), double(values[5]),
                                            double(values[6]), double(values[7]))
@@ -104,8 +121,8 @@ Trajectory ReadTrajectory(const std::string& path, TrajectoryFormat format) {
     }
     trajectory.push_back(pose);
   }
-  if (file.bad()) throw std::runtime_error(path + ": read error");
-  if (trajectory.empty()) throw std::runtime_error(path + ": no poses in the file");
+  if (in.bad()) throw std::runtime_error(source + ": read error");
+  if (trajectory.empty()) throw std::runtime_error(source + ": no poses in the file");
   return trajectory;
 }
 

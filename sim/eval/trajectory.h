@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ TrajectoryFormat ParseTrajectoryFormat(const std::string& name);
 /// quaternion far from unit norm (|1 - |q|| > 1e-3; closer ones are normalised), a timestamp
 /// earlier than the one before, or a file with no poses.
 Trajectory ReadTrajectory(const std::string& path, TrajectoryFormat format);
+
+/// As ReadTrajectory, from a stream; `source` names it in messages ("source:line: ...").
+Trajectory ParseTrajectory(std::istream& in, const std::string& source, TrajectoryFormat format);
 
 /// Writes a trajectory in TUM format (seconds with nanosecond resolution, 9 significant digits
 /// for positions and quaternions), readable by evo and the TUM tools.

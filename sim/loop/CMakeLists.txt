@@ -5,4 +5,4 @@ add_library(dve_loop clock.cc closed_loop.cc estimate_feedback.cc onboard_sensor
 target_include_directories(dve_loop PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_loop PUBLIC dve_control dve_physics dve_render dve_sensors
                       dve_estimator dve_scenario_config
-                      PRIVATE opencv_imgproc nlohmann_json::nlohmann_json)
+                      PRIVATE dve_output opencv_imgproc nlohmann_json::nlohmann_json)

@@ -1,13 +1,17 @@
 #include "sim/loop/run_recorder.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "sim/output/atomic_file.h"
 
 namespace dve {
 
 struct RunRecorder::File {
+  std::string path;
   std::FILE* handle = nullptr;
   ~File() {
     if (handle != nullptr) std::fclose(handle);
@@ -55,19 +59,18 @@ RunRecorder::File& RunRecorder::Open(std::unique_ptr<File>& file, const std::str
                                      const char* header) {
   if (!file) {
     file = std::make_unique<File>();
-    const std::string path = directory_ + "/" + name;
-    file->handle = std::fopen(path.c_str(), "w");
-    if (file->handle == nullptr) throw std::runtime_error("cannot write '" + path + "'");
+    file->path = directory_ + "/" + name;
+    file->handle = std::fopen(file->path.c_str(), "w");
+    if (file->handle == nullptr) {
+      throw std::runtime_error("cannot write '" + file->path + "': " + std::strerror(errno));
+    }
     std::fputs(header, file->handle);
   }
   return *file;
 }
 
 void RunRecorder::WriteText(const std::string& file_name, const std::string& text) const {
-  const std::string path = directory_ + "/" + file_name;
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  WriteFileAtomically(directory_ + "/" + file_name, text);
 }
 
 void RunRecorder::RecordTruth(const TruthState& truth) {
@@ -89,7 +92,12 @@ void RunRecorder::Flush() {
   for (const std::unique_ptr<File>* f : {&truth_csv_, &truth_tum_, &reference_csv_,
                                          &reference_tum_, &commands_csv_, &estimate_csv_,
                                          &estimate_tum_, &frames_csv_}) {
-    if (*f) std::fflush((*f)->handle);
+    // A failed write (full disk, file-size limit) sticks to the stream until it is checked.
+    errno = 0;
+    if (*f && (std::fflush((*f)->handle) != 0 || std::ferror((*f)->handle))) {
+      throw std::runtime_error("cannot write '" + (*f)->path + "': " +
+                               (errno != 0 ? std::strerror(errno) : "write error"));
+    }
   }
 }
 

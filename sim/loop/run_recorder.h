@@ -51,7 +51,8 @@ class RunRecorder {
   /// audit (sim/loop/track_audit.h).
   void RecordFrame(const filter::FrameReport& report, double mean_grey, double render_mean_grey,
                    const TrackAuditStats& audit);
-  /// Flushes every open file, so they can be read while the recorder lives.
+  /// Flushes every open file, so they can be read while the recorder lives. Throws
+  /// std::runtime_error naming the first file that could not be written in full.
   void Flush();
   /// Writes report.json; `variant` names the loop, `wiring` is what it printed at start.
   void WriteReport(const std::string& scenario_name, std::uint64_t seed,

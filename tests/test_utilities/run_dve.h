@@ -17,8 +17,10 @@ struct DveResult {
   std::string output;  ///< stdout and stderr together
 };
 
-inline DveResult RunDve(const std::string& arguments) {
-  const std::string command = std::string(DVE_BINARY) + " " + arguments + " 2>&1";
+/// `shell_prefix` runs before the binary in the same shell, e.g. "ulimit -f 16; " or an
+/// environment assignment "VAR=value ".
+inline DveResult RunDve(const std::string& arguments, const std::string& shell_prefix = "") {
+  const std::string command = shell_prefix + DVE_BINARY + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   EXPECT_NE(pipe, nullptr) << command;
   DveResult result{-1, ""};

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -15,6 +15,7 @@
 #include "sim/random/random_stream.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "sim/sensors/low_light_camera.h"
+#include "sim/output/atomic_file.h"
 #include "tools/dve/commands.h"
 #include "tools/dve/sensor_scene.h"
 
@@ -72,8 +73,7 @@ int RunDarkNoise(const std::string& scenario_path, int frames, const std::string
   const EmvaPrediction raw = PredictEmva(scenario.sensors.camera, 0.0);
   const CameraIntrinsics& k = scene.renderer->intrinsics();
 
-  std::ofstream out(out_path);
-  if (!out) throw std::runtime_error("cannot write " + out_path);
+  std::ostringstream out;
   out << "# I_DN from `dve calibrate dark-noise " << scenario_path << "`: the mean 8-bit grey\n"
       << "# level of " << frames << " frames of " << k.width_px << "x" << k.height_px
       << " rendered with every light off, after the camera model (sensors.camera),\n"
@@ -83,8 +83,7 @@ int RunDarkNoise(const std::string& scenario_path, int frames, const std::string
       << "# A scenario fragment: merge it into the scenario whose estimator should use it.\n"
       << "estimator:\n  features:\n    brand:\n      dark_noise_intensity: " << Format(i_dn)
       << "\n";
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + out_path);
+  WriteFileAtomically(out_path, out.str());
 
   std::printf("dve calibrate dark-noise: %d frames of %dx%d from camera '%s', every light off (%s)\n",
               frames, k.width_px, k.height_px, scenario.render.camera.c_str(),

@@ -19,6 +19,7 @@
 
 #include "estimator/features/feature_extractor.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/output/atomic_file.h"
 #include "tools/dve/commands.h"
 #include "tools/feature_eval/feature_eval.h"
 #include "tools/feature_eval/rendered_world.h"
@@ -74,7 +75,7 @@ std::string Fixed(double value, int digits) {
 }
 
 void WriteCsv(const std::string& path, const std::vector<Row>& rows) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "light_scale,method,frame_pairs,features_per_frame,transferable,repeated,matches,correct,"
          "repeatability,precision,recall\n";
   for (const Row& r : rows) {
@@ -85,11 +86,12 @@ void WriteCsv(const std::string& path, const std::vector<Row>& rows) {
         << Fixed(r.totals.Repeatability(), 4) << "," << Fixed(r.totals.Precision(), 4) << ","
         << Fixed(r.totals.Recall(), 4) << "\n";
   }
+  WriteFileAtomically(path, out.str());
 }
 
 void WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
                    const std::vector<Method>& methods, const EvalOptions& o) {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "# dve eval-features: " << o.scenario << "\n\n"
       << o.frames << " frames along a path from the start pose (" << o.step_m << " m forward and "
       << o.yaw_step_deg << " deg yaw per frame), consecutive pairs, true correspondences from "
@@ -110,6 +112,7 @@ void WriteMarkdown(const std::string& path, const std::vector<Row>& rows,
     }
     out << "\n";
   }
+  WriteFileAtomically(path, out.str());
 }
 
 // Precision and recall against light level, one line per method (log x; light 0 drawn at 0.01).
@@ -128,8 +131,9 @@ bool WritePlot(const std::string& dir, const std::vector<Row>& rows,
   out.close();
   const std::string script = dir + "/eval_features_plot.gp";
   std::ofstream gp(script);
-  gp << "set terminal pngcairo size 1100,450 noenhanced\nset output '" << dir
-     << "/eval_features.png'\nset logscale x\nset xrange [0.008:1.2]\nset yrange [0:1.05]\n"
+  const std::string png = dir + "/eval_features.png";
+  gp << "set terminal pngcairo size 1100,450 noenhanced\nset output '" << PartialPath(png).string()
+     << "'\nset logscale x\nset xrange [0.008:1.2]\nset yrange [0:1.05]\n"
         "set xlabel 'light scale (0 drawn at 0.01)'\nset key bottom right font ',9'\n"
         "set multiplot layout 1,2\nset title 'matching precision'\nplot ";
   for (std::size_t j = 0; j < methods.size(); ++j) {
@@ -141,9 +145,11 @@ bool WritePlot(const std::string& dir, const std::vector<Row>& rows,
     gp << (j ? ", " : "") << "'" << data << "' index " << j << " using 1:3 with linespoints title '"
        << methods[j].label << "'";
   }
-  gp << "\nunset multiplot\n";
+  gp << "\nunset multiplot\nset output\n";
   gp.close();
-  return std::system(("gnuplot '" + script + "' 2>&1").c_str()) == 0;
+  if (std::system(("gnuplot '" + script + "' 2>&1").c_str()) != 0) return false;
+  CommitPartialFile(png);
+  return true;
 }
 
 int RunEval(const EvalOptions& o) {
@@ -184,7 +190,7 @@ int RunEval(const EvalOptions& o) {
     }
   }
   std::filesystem::create_directories(o.out);
-  std::ofstream(o.out + "/scenario.yaml") << ScenarioToYaml(scenario);
+  WriteFileAtomically(o.out + "/scenario.yaml", ScenarioToYaml(scenario));
   WriteCsv(o.out + "/eval_features.csv", rows);
   WriteMarkdown(o.out + "/eval_features.md", rows, methods, o);
   if (!WritePlot(o.out, rows, methods)) {

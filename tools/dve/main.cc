@@ -2,6 +2,8 @@
 // 2 bad usage or bad input.
 #include <malloc.h>
 
+#include <csignal>
+
 #include <exception>
 #include <iostream>
 
@@ -14,6 +16,9 @@ int main(int argc, char** argv) {
   // long-running process.
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG instead of killing the process,
+  // so the writer can say which file did not fit and leave no result.
+  std::signal(SIGXFSZ, SIG_IGN);
   using namespace dve::cli;
   CLI::App app("dve-harness: simulation-in-the-loop testing of navigation in degraded visual "
                "environments",

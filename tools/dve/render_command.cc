@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -19,6 +18,7 @@
 #include "sim/render/depth_image.h"
 #include "sim/render/lighting.h"
 #include "sim/render/renderer.h"
+#include "sim/output/atomic_file.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/dve/commands.h"
 #include "tools/dve/png_file.h"
@@ -76,7 +76,7 @@ int RunRender(const std::string& scenario_path, const std::string& out_dir, int 
   Plant& plant = *scene.plant;
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path out(out_dir);
-  std::ofstream(out / "scenario.yaml") << ScenarioToYaml(scenario);
+  WriteFileAtomically(out / "scenario.yaml", ScenarioToYaml(scenario));
 
   // Until the scenario has a trajectory, the vehicle hovers at its start pose under the hover
   // command, and frames are taken at the camera rate.
@@ -107,7 +107,8 @@ int RunRender(const std::string& scenario_path, const std::string& out_dir, int 
                                {"X_WB", PoseJson(plant.Truth().X_WB())},
                                {"mean_grey", MeanGrey(frame.color)}});
   }
-  std::ofstream(out / "frames.json") << index.dump(2) << "\n";
+  // The index is written last: a folder without frames.json is an unfinished render.
+  WriteFileAtomically(out / "frames.json", index.dump(2) + "\n");
   std::cout << "dve render: " << frames << " frame(s) of " << k.width_px << "x" << k.height_px
             << " from camera '" << scenario.render.camera << "' to " << out_dir << " ("
             << scene.renderer->egl().renderer() << ", " << scene.renderer->egl().platform()

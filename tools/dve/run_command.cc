@@ -9,6 +9,7 @@
 #include "sim/loop/closed_loop.h"
 #include "sim/render/renderer.h"
 #include "sim/loop/pass_criteria.h"
+#include "sim/output/atomic_file.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/dve/commands.h"
 #include "tools/dve/run_output.h"
@@ -35,7 +36,10 @@ int Run(const RunOptions& options) {
                               ? "runs/" + scenario.name + "_seed" + std::to_string(scenario.seed)
                               : options.out;
 
-  RunRecorder recorder(out);
+  // Written into <out>.partial and renamed to <out> once complete: a run that fails leaves
+  // nothing that looks like a result. A previous run at <out> is replaced, other folders refused.
+  StagedDirectory run_dir(out, "report.json");
+  RunRecorder recorder(run_dir.staging().string());
   recorder.WriteText("scenario.yaml", ScenarioToYaml(scenario));
   const std::unique_ptr<ClosedLoop> loop = ClosedLoop::ForScenario(scenario, &recorder);
   std::cout << loop->Wiring() << std::flush;
@@ -45,8 +49,8 @@ int Run(const RunOptions& options) {
       std::cerr << "dve run: --video needs an estimator run (control.feedback: estimate)\n";
       return kExitBadInput;
     }
-    video = std::make_unique<RunVideo>(out + "/onboard.mp4", scenario.rates.camera_hz,
-                                       IntrinsicsFor(scenario.render));
+    video = std::make_unique<RunVideo>(recorder.directory() + "/onboard.mp4",
+                                       scenario.rates.camera_hz, IntrinsicsFor(scenario.render));
     loop->ObserveFrames([&video](const RgbdFrame& frame, const FeatureList& detections,
                                  const Estimator& estimator) {
       video->Add(frame, detections, estimator);
@@ -80,10 +84,10 @@ int Run(const RunOptions& options) {
   } else {
     std::printf("path: %.2f m in %.1f s\n", s.path_length_m, s.simulated_s);
   }
+  recorder.Flush();
   std::optional<RunScore> score;
   if (loop->estimator() != nullptr) {
-    recorder.Flush();
-    score = ScoreRun(out);
+    score = ScoreRun(recorder.directory());
     std::printf("estimate: ATE RMSE %.4f m (posyaw), %.4f m (no alignment); final drift %.3f %% "
                 "of %.2f m; %s\n",
                 score->posyaw.ate.translation_m.rmse, score->none.ate.translation_m.rmse,
@@ -104,17 +108,16 @@ int Run(const RunOptions& options) {
   }
   const std::vector<CriterionResult> criteria =
       CheckPassCriteria(scenario, s, score ? &score->criteria : nullptr);
-  if (score) WriteRunOutput(scenario, *loop, *score, criteria, out);
+  if (score) WriteRunOutput(scenario, *loop, *score, criteria, recorder.directory());
   bool passed = true;
   for (const CriterionResult& c : criteria) {
     std::printf("%s %s: %s (limit %s)\n", c.passed ? "PASS" : "FAIL", c.name.c_str(),
                 c.measured.c_str(), c.limit.c_str());
     passed = passed && c.passed;
   }
-  if (video) {
-    const int frames = video->Finish();
-    std::printf("video: %s/onboard.mp4 (%d frames)\n", out.c_str(), frames);
-  }
+  const int video_frames = video ? video->Finish() : 0;
+  run_dir.Commit();
+  if (video) std::printf("video: %s/onboard.mp4 (%d frames)\n", out.c_str(), video_frames);
   std::printf("run directory: %s\n", out.c_str());
   return passed ? kExitSuccess : kExitCriteriaFailed;
 }

@@ -1,7 +1,6 @@
 #include "tools/dve/run_output.h"
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -10,6 +9,7 @@
 #include "sim/eval/gnuplot.h"
 #include "sim/eval/html_report.h"
 #include "sim/eval/trajectory.h"
+#include "sim/output/atomic_file.h"
 
 namespace dve::cli {
 namespace {
@@ -18,12 +18,6 @@ std::string Fixed(double value, int decimals) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;
-}
-
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  if (!file) throw std::runtime_error(path + ": cannot write");
 }
 
 eval::Score ScoreWith(const eval::Trajectory& gt, const eval::Trajectory& est,
@@ -110,7 +104,7 @@ void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunS
                     {"passed", c.passed}});
   }
   metrics["pass_criteria"] = pass;
-  WriteText(run_dir + "/metrics.json", metrics.dump(2) + "\n");
+  WriteFileAtomically(run_dir + "/metrics.json", metrics.dump(2) + "\n");
 
   const eval::Trajectory& gt = score.truth;
   const eval::Trajectory& est = score.estimate;
@@ -146,7 +140,7 @@ void WriteRunOutput(const Scenario& scenario, const ClosedLoop& loop, const RunS
                     {"axis_error.png", "Position error per axis over time (Fig. 6)"},
                     {"features.png", "Features used per frame by modality"},
                     {"light.png", "Light level along the path"}};
-  WriteText(run_dir + "/report.html", eval::RenderHtmlReport(report));
+  WriteFileAtomically(run_dir + "/report.html", eval::RenderHtmlReport(report));
 }
 
 }  // namespace dve::cli

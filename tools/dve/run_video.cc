@@ -100,6 +100,15 @@ void RunVideo::Add(const RgbdFrame& frame, const FeatureList& detections,
 
 int RunVideo::Finish() {
   writer_.release();
+  // OpenCV's writer does not report failed writes (a full disk): the MP4 is checked by reading
+  // its frame count back, which a truncated file (no index at its end) does not give.
+  cv::VideoCapture written(partial_path_, cv::CAP_FFMPEG);
+  const double frames_read = written.isOpened() ? written.get(cv::CAP_PROP_FRAME_COUNT) : -1.0;
+  if (frames_read != frames_) {
+    throw VideoError("cannot write '" + path_ + "': the MP4 holds " +
+                     std::to_string(static_cast<long>(frames_read)) + " of " +
+                     std::to_string(frames_) + " frames (full disk or file-size limit?)");
+  }
   std::filesystem::rename(partial_path_, path_);
   finished_ = true;
   return frames_;

@@ -31,7 +31,8 @@ class RunVideo {
   /// Adds one frame: the image and depth the estimator saw, its detections and its tracked
   /// features after the update.
   void Add(const RgbdFrame& frame, const FeatureList& detections, const Estimator& estimator);
-  /// Closes the file and moves it to its final name. Returns the frame count.
+  /// Closes the file, checks that it holds every frame and moves it to its final name. Returns
+  /// the frame count; throws VideoError naming the file when the MP4 is incomplete.
   int Finish();
 
  private:

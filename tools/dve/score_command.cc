@@ -1,5 +1,4 @@
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -8,6 +7,7 @@
 #include "sim/eval/figures.h"
 #include "sim/eval/html_report.h"
 #include "sim/eval/score.h"
+#include "sim/output/atomic_file.h"
 #include "tools/dve/commands.h"
 
 namespace dve::cli {
@@ -25,20 +25,6 @@ struct ScoreArguments {
   std::string json_path;
   std::string plots_dir;
 };
-
-// Writes through a temporary file and a rename, so a reader never sees half a result.
-void WriteFileAtomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream file(temporary, std::ios::binary);
-    file << content;
-    if (!file) throw std::runtime_error(path + ": cannot write");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot write");
-  }
-}
 
 std::string Fixed(double value, int decimals) {
   char text[64];

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "sim/eval/association.h"
 
@@ -40,6 +41,24 @@ TEST(TrajectoryTest, ReadsEurocWithNanosecondStampsAndWFirstQuaternions) {
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t[0].t, 1403715273262142976);
   EXPECT_DOUBLE_EQ(t[1].q_WB.x(), 1.0);
+}
+
+// Found by fuzzing (tests/data/fuzz/): values are parsed in long double, and one that does not
+// fit the type it goes into was silently inf or an unspecified timestamp.
+TEST(TrajectoryTest, RejectsNumbersBeyondTheirTypes) {
+  const auto parse = [](const std::string& text, TrajectoryFormat format) {
+    return [=] {
+      std::istringstream in(text);
+      ParseTrajectory(in, "x", format);
+    };
+  };
+  EXPECT_THAT(parse("1.0 1e400 0 0 0 0 0 1\n", TrajectoryFormat::kTum),
+              ThrowsMessage<std::runtime_error>(
+                  HasSubstr("x:1: column 2 is out of range: '1e400'")));
+  EXPECT_THAT(parse("1e300 0 0 0 0 0 0 1\n", TrajectoryFormat::kTum),
+              ThrowsMessage<std::runtime_error>(HasSubstr("x:1: timestamp out of range")));
+  EXPECT_THAT(parse("1e30,0,0,0,1,0,0,0\n", TrajectoryFormat::kEuroc),
+              ThrowsMessage<std::runtime_error>(HasSubstr("x:1: timestamp out of range")));
 }
 
 TEST(TrajectoryTest, BadFilesNameTheFileLineAndProblem) {

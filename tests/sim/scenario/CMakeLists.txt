@@ -4,3 +4,7 @@ dve_test(reference_config_test reference_config_test.cc LIBS dve_scenario LABELS
 dve_test(estimator_config_test estimator_config_test.cc LIBS dve_scenario LABELS unit)
 dve_test(sensor_noise_config_test sensor_noise_config_test.cc LIBS dve_scenario LABELS unit)
 dve_test(world_config_test world_config_test.cc LIBS dve_scenario LABELS unit)
+dve_fuzz_target(scenario_yaml_fuzz scenario_yaml_fuzz.cc LIBS dve_scenario
+                SEEDS scenarios/rectangle_flight_lowlight.yaml scenarios/rectangle_flight_dark.yaml
+                      scenarios/dark_room_handheld.yaml scenarios/dark_room_handheld_path.yaml
+                      scenarios/rectangle_flight_truth.yaml)
