@@ -3,4 +3,4 @@
 add_library(dve_mapping occupancy_map.cc map_error.cc map_files.cc map_figure.cc run_maps.cc)
 target_include_directories(dve_mapping PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_mapping PUBLIC dve_core dve_scenario_config opencv_core
-                      PRIVATE dve_eval octomap octomath nanoflann::nanoflann opencv_imgproc)
+                      PRIVATE dve_eval dve_output octomap octomath nanoflann::nanoflann opencv_imgproc)

@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "sim/eval/atomic_file.h"
+#include "sim/output/atomic_file.h"
 
 namespace dve::mapping {
 namespace {

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/eval/atomic_file.h"
+#include "sim/output/atomic_file.h"
 
 namespace dve::mapping {
 namespace {

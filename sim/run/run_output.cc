@@ -10,7 +10,7 @@
 #include "sim/eval/gnuplot.h"
 #include "sim/eval/html_report.h"
 #include "sim/eval/trajectory.h"
-#include "sim/eval/atomic_file.h"
+#include "sim/output/atomic_file.h"
 
 namespace dve {
 namespace {
@@ -19,10 +19,6 @@ std::string Fixed(double value, int decimals) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
   return text;
-}
-
-void WriteText(const std::string& path, const std::string& text) {
-  WriteFileAtomically(path, text);
 }
 
 eval::Score ScoreWith(const eval::Trajectory& gt, const eval::Trajectory& est,
@@ -136,7 +132,7 @@ void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResu
                     {"passed", c.passed}});
   }
   metrics["pass_criteria"] = pass;
-  WriteText(run_dir + "/metrics.json", metrics.dump(2) + "\n");
+  WriteFileAtomically(run_dir + "/metrics.json", metrics.dump(2) + "\n");
 
   const eval::Trajectory& gt = score.truth;
   const eval::Trajectory& est = score.estimate;
@@ -190,7 +186,7 @@ void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResu
         {"map_estimate.png", "Estimated map: top and oblique views by height and by error "
                              "(map_estimate.ply / .bt; reference: map_reference.*)"});
   }
-  WriteText(run_dir + "/report.html", eval::RenderHtmlReport(report));
+  WriteFileAtomically(run_dir + "/report.html", eval::RenderHtmlReport(report));
 }
 
 }  // namespace dve

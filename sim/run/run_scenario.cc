@@ -11,7 +11,7 @@
 
 #include "sim/loop/pass_criteria.h"
 #include "sim/mapping/run_maps.h"
-#include "sim/eval/atomic_file.h"
+#include "sim/output/atomic_file.h"
 #include "sim/run/run_output.h"
 #include "sim/scenario/scenario_yaml.h"
 

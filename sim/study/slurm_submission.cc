@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "sim/eval/atomic_file.h"
+#include "sim/output/atomic_file.h"
 
 namespace dve {
 namespace {

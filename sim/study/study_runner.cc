@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "sim/eval/atomic_file.h"
+#include "sim/output/atomic_file.h"
 #include "sim/scenario/world_config.h"
 
 namespace dve {
@@ -40,7 +40,7 @@ std::vector<std::string> RunArguments(const StudyPlan& plan, const PlannedRun& r
   return args;
 }
 
-// Starts one run's process with its output in run_dir/run.log.
+// Starts one run's process with its output in the log file given.
 pid_t Spawn(const std::vector<std::string>& args, const std::string& log_path) {
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
@@ -122,10 +122,12 @@ StudyRunCounts RunStudyRuns(const StudyPlan& plan, const StudyManifest& manifest
     while (next < pending.size() && static_cast<int>(active.size()) < jobs) {
       const PlannedRun& run = pending[next++];
       const std::string run_dir = options.out_dir + "/" + run.dir;
-      std::filesystem::remove_all(run_dir);  // what an interrupted attempt left
-      std::filesystem::create_directories(run_dir);
+      // What an interrupted attempt left: its folder, or the staging folder of `dve run`.
+      std::filesystem::remove_all(run_dir);
+      std::filesystem::remove_all(run_dir + ".partial");
+      std::filesystem::create_directories(std::filesystem::path(run_dir).parent_path());
       const pid_t pid =
-          Spawn(RunArguments(plan, run, run_dir, options.dve_binary), run_dir + "/run.log");
+          Spawn(RunArguments(plan, run, run_dir, options.dve_binary), run_dir + ".log");
       active.push_back({run, pid, Clock::now(), false});
     }
     bool any_exited = false;
@@ -155,7 +157,8 @@ StudyRunCounts RunStudyRuns(const StudyPlan& plan, const StudyManifest& manifest
                 ? ProcessFailure(plan, a.run, RunOutcome::kTimeout, timeout)
                 : ProcessFailure(plan, a.run, RunOutcome::kError,
                                  DescribeStatus(status) + (normal_exit ? ", no result.json" : "") +
-                                     " (see run.log)");
+                                     " (see " + a.run.dir + ".log)");
+        std::filesystem::create_directories(run_dir);
         WriteFileAtomically(run_dir + "/result.json", RunResultToJson(failure));
         ++counts.process_failed;
       }

@@ -31,7 +31,7 @@ struct StudyRunCounts {
 };
 
 /// Runs each of `runs` that has no finished result, each in its own process
-/// (`dve run SCENARIO --seed S --set ... --out DIR --quiet`, output in DIR/run.log), `jobs` at a
+/// (`dve run SCENARIO --seed S --set ... --out DIR --quiet`, output in DIR.log), `jobs` at a
 /// time. A run's folder is cleared before it starts, so an interrupted run leaves nothing that
 /// counts. The run writes its own result.json; when its process dies (a signal, an exit code
 /// other than 0 and 1, no result) or overruns the timeout (it is then killed), the runner

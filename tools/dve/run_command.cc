@@ -1,11 +1,11 @@
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/output/atomic_file.h"
 #include "sim/render/renderer.h"
 #include "sim/run/run_scenario.h"
 #include "sim/scenario/scenario_yaml.h"
@@ -91,10 +91,14 @@ int Run(const RunCommandOptions& options) {
   }
   Scenario scenario = LoadScenarioFile(options.scenario, overrides);
   if (options.seed_given) scenario.seed = options.seed;
+  const std::string out = options.out.empty()
+                              ? "runs/" + scenario.name + "_seed" + std::to_string(scenario.seed)
+                              : options.out;
+  // Written into <out>.partial and renamed to <out> once complete: a run that fails leaves
+  // nothing that looks like a result. A previous run at <out> is replaced, other folders refused.
+  StagedDirectory run_dir(out, "result.json");
   RunOptions run;
-  run.out_dir = options.out.empty()
-                    ? "runs/" + scenario.name + "_seed" + std::to_string(scenario.seed)
-                    : options.out;
+  run.out_dir = run_dir.staging().string();
   run.overrides = options.set;
   std::unique_ptr<RunVideo> video;
   if (options.video) {
@@ -102,7 +106,6 @@ int Run(const RunCommandOptions& options) {
       std::cerr << "dve run: --video needs an estimator run (control.feedback: estimate)\n";
       return kExitBadInput;
     }
-    std::filesystem::create_directories(run.out_dir);  // the video opens before the run starts
     video = std::make_unique<RunVideo>(run.out_dir + "/onboard.mp4", scenario.rates.camera_hz,
                                        IntrinsicsFor(scenario.render));
     run.frame_observer = [&video](const RgbdFrame& frame, const FeatureList& detections,
@@ -124,11 +127,12 @@ int Run(const RunCommandOptions& options) {
   const RunResult result = RunScenario(scenario, run);
   progress.Finish();
   if (!options.quiet) PrintResult(result);
-  if (video) {
-    const int frames = video->Finish();
-    if (!options.quiet) std::printf("video: %s/onboard.mp4 (%d frames)\n", run.out_dir.c_str(), frames);
+  const int video_frames = video ? video->Finish() : 0;
+  run_dir.Commit();
+  if (video && !options.quiet) {
+    std::printf("video: %s/onboard.mp4 (%d frames)\n", out.c_str(), video_frames);
   }
-  if (!options.quiet) std::printf("run directory: %s\n", run.out_dir.c_str());
+  if (!options.quiet) std::printf("run directory: %s\n", out.c_str());
   return result.passed() ? kExitSuccess : kExitCriteriaFailed;
 }
 
