@@ -60,7 +60,7 @@ estimator:
       gamma: 0.5                     # multimodal: visual and depth scores weighted equally
     # I_DN of the default camera model, measured by `dve calibrate dark-noise` (README).
     brand:
-      dark_noise_intensity: 7.086
+      dark_noise_intensity: 7.234
     # Depth carries the whole flight, mostly from 2-4 m away: fill the D435's dropouts so the
     # depth corners survive, and allow depth-shape matches 1.5 sigma_z of the D435's noise
     # (1.0 by default; on seeds 1-8, 1.5 met every criterion on 4 and 1.0 on 3, README).

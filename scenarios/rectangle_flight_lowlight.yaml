@@ -50,7 +50,7 @@ estimator:
       gamma: 0.5                     # multimodal: visual and depth scores weighted equally
     # I_DN of the default camera model, measured by `dve calibrate dark-noise` (README).
     brand:
-      dark_noise_intensity: 7.086
+      dark_noise_intensity: 7.234
 # The issue's criteria for the paper's flight (not tuned to any run).
 pass_criteria:
   ate_rmse_max_m: 0.10               # posyaw-aligned ATE RMSE

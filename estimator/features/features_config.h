@@ -3,6 +3,7 @@
 #include <string>
 
 #include "estimator/core/config.h"
+#include "estimator/core/stereo_depth.h"
 
 /// Parameters of the multimodal front end (paper, "Feature Detection" and "Descriptor
 /// Extraction"). The paper gives the structure but not the values of lambda, gamma, s_sat and
@@ -69,10 +70,10 @@ struct DepthScoreConfig {
   }
   void Validate() const;
 
+  /// The stereo pair these keys describe (filled from sensors.depth unless a scenario sets them).
+  StereoDepthSpec stereo() const { return {stereo_focal_px, stereo_baseline_m, stereo_subpixel_px}; }
   /// D435 RMS depth error at depth z [m], in metres.
-  double DepthError(double z_m) const {
-    return z_m * z_m * stereo_subpixel_px / (stereo_focal_px * stereo_baseline_m);
-  }
+  double DepthError(double z_m) const { return stereo().DepthSigma(z_m); }
 };
 
 /// Combined map (eq. 2) C_s = min(gamma V_s + (1 - gamma) D_s, s_sat) and the selection of the

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 
 #include "estimator/core/config.h"
+#include "estimator/core/stereo_depth.h"
 
 /// Configuration of the robot-centric EKF (estimator/filter). Plain structs with defaults,
 /// Serialize and Validate (estimator/core/config.h); the YAML archives of sim/scenario read
@@ -137,6 +138,9 @@ struct FilterDepthConfig {
     a.Field("median_max_relative_sigma", median_max_relative_sigma);
   }
   void Validate() const;
+
+  /// The stereo pair these keys describe (filled from sensors.depth unless a scenario sets them).
+  StereoDepthSpec stereo() const { return {focal_px, baseline_m, subpixel_px}; }
 };
 
 /// Start from a static period: the mean specific force gives roll and pitch, the mean rate the

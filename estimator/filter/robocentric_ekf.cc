@@ -166,9 +166,8 @@ void RobocentricEkf::UpdateDepth(int slot_index, double depth_m, FrameReport& re
   if (!dc.update || !(depth_m >= dc.min_depth_m && depth_m <= dc.max_depth_m)) return;
   const DepthPrediction prediction = PredictDepth(state_.slots[slot_index]);
   if (!(prediction.z_m > 0.0)) return;
-  // D435: sigma_z = z^2 s / (f B), at the measured depth.
-  const double sigma =
-      depth_m * depth_m * dc.subpixel_px / (dc.focal_px * dc.baseline_m) + dc.update_extra_sigma_m;
+  // D435 sigma_z at the measured depth.
+  const double sigma = dc.stereo().DepthSigma(depth_m) + dc.update_extra_sigma_m;
   const double chi2 =
       ApplySlotScalarUpdate(slot_index, prediction.d_feature, depth_m - prediction.z_m,
                             sigma * sigma, dc.update_gate_chi2, state_, update_workspace_);
@@ -241,9 +240,9 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
     const bool has_depth = d.depth_m >= dc.min_depth_m && d.depth_m <= dc.max_depth_m;
     double rho, rho_sigma;
     if (has_depth) {
-      // rho = 1 / distance = mu_z / z; D435: sigma_z = z^2 s / (f B), so sigma_rho = mu_z s / (f B).
+      // rho = 1 / distance = mu_z / z, and the D435's 1/z noise is the same at every depth.
       rho = mu_z / d.depth_m;
-      rho_sigma = mu_z * dc.subpixel_px / (dc.focal_px * dc.baseline_m);
+      rho_sigma = mu_z * dc.stereo().InverseDepthSigma();
     } else {
       rho = prior_rho;
       rho_sigma = prior_rho_sigma;

@@ -4,29 +4,16 @@
 #include "sim/render/depth_image.h"
 
 namespace dve {
-namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
-
-}  // namespace
 
 OnboardSensors::OnboardSensors(const Scenario& scenario, Plant& plant)
-    : scenario_(scenario),
-      plant_(plant),
-      camera_(scenario.sensors.camera),
-      depth_model_(scenario.sensors.depth),
+    : plant_(plant),
+      onboard_camera_(plant, scenario.render, scenario.world.lighting),
+      camera_(scenario.sensors.camera, onboard_camera_.light_level()),
+      depth_model_(scenario.sensors.depth, IntrinsicsFor(scenario.render),
+                   RandomStream(scenario.seed, "depth_unit")),
       imu_(scenario.sensors.imu, scenario.rates.imu_hz, RandomStream(scenario.seed, "imu")),
       camera_stream_(scenario.seed, "camera"),
-      depth_stream_(scenario.seed, "depth") {
-  plant_.SetCameraPitch(scenario.render.camera, scenario.render.camera_pitch_deg * kDegToRad);
-  lighting_ = std::make_unique<LightingControl>(plant_.mujoco().model());
-  try {
-    lighting_->Apply(scenario.world.lighting);
-  } catch (const ConfigError& e) {
-    throw ConfigError("world.lighting." + e.key_path(), e.problem());
-  }
-  renderer_ = std::make_unique<Renderer>(plant_.mujoco(), scenario.render);
-}
+      depth_stream_(scenario.seed, "depth") {}
 
 ImuReading OnboardSensors::SampleImu() {
   const TruthState& truth = plant_.Truth();
@@ -40,7 +27,7 @@ ImuReading OnboardSensors::SampleImu() {
 
 RgbdFrame OnboardSensors::CaptureRgbd(double* render_s, double* models_s) {
   auto start = WallClock::now();
-  const RgbdFrame rendered = renderer_->Render();
+  const RgbdFrame rendered = onboard_camera_.Render();
   if (render_s) *render_s = SecondsSince(start);
   start = WallClock::now();
   camera_.Apply(rendered.color, camera_stream_, camera_image_);
@@ -50,14 +37,10 @@ RgbdFrame OnboardSensors::CaptureRgbd(double* render_s, double* models_s) {
   frame.color = camera_image_.bgr;
   depth_model_.Apply(rendered.depth, rendered.intrinsics, depth_stream_, frame.depth, nullptr);
   if (models_s) *models_s = SecondsSince(start);
-  last_render_mean_grey_ = MeanGrey(rendered.color);
+  last_render_mean_grey_ = MeanGrey(rendered.color) * onboard_camera_.light_level();
   rendered.depth.copyTo(last_true_depth_);
   last_mean_grey_ = MeanGrey(frame.color);
   return frame;
-}
-
-Eigen::Isometry3d OnboardSensors::CameraPose() const {
-  return plant_.CameraPose(scenario_.render.camera);
 }
 
 }  // namespace dve

@@ -5,8 +5,7 @@
 #include "estimator/core/measurements.h"
 #include "sim/physics/plant.h"
 #include "sim/random/random_stream.h"
-#include "sim/render/lighting.h"
-#include "sim/render/renderer.h"
+#include "sim/render/onboard_camera.h"
 #include "sim/scenario/scenario_config.h"
 #include "sim/sensors/d435_depth.h"
 #include "sim/sensors/imu_model.h"
@@ -16,12 +15,14 @@ namespace dve {
 
 /// What the vehicle's sensors produce for the estimator, from the plant's truth: the VN-100
 /// model at the IMU site, and the onboard camera rendered, then passed through the low-light
-/// camera model and the D435 depth model. Each model draws from its own named stream of the
-/// scenario's root seed ("imu", "camera", "depth"), so a seed reproduces every sample.
+/// camera model (with the light level the render leaves out) and the D435 depth model. Each
+/// model draws from its own named stream of the scenario's root seed ("imu", "camera",
+/// "depth", and "depth_unit" for the D435 unit's static errors), so a seed reproduces every
+/// sample.
 class OnboardSensors {
  public:
-  /// Applies world.lighting and render.camera_pitch_deg to `plant`'s model and opens the
-  /// renderer on it; `plant` must outlive this. Throws ConfigError (key under world.lighting
+  /// Sets up `plant`'s onboard camera (OnboardCamera: world.lighting, render.camera_pitch_deg);
+  /// `plant` must outlive this. Throws ConfigError (key under world.lighting
   /// or sensors.*), MujocoError, EglError.
   OnboardSensors(const Scenario& scenario, Plant& plant);
 
@@ -34,19 +35,18 @@ class OnboardSensors {
 
   /// Mean grey level of the last colour image the estimator saw [8-bit DN].
   double last_mean_grey() const { return last_mean_grey_; }
-  /// Mean grey level of the last render, before the camera model [8-bit DN].
+  /// Mean grey level of the last render times the light level, before the camera model: the
+  /// render as it would be with the light in it [8-bit DN].
   double last_render_mean_grey() const { return last_render_mean_grey_; }
   /// Planar depth of the last render, before the D435 model [m] (0 where none): the truth the
   /// track audit ties landmarks to.
   const cv::Mat& last_true_depth() const { return last_true_depth_; }
   /// Pose of the colour camera's optical frame C in W.
-  Eigen::Isometry3d CameraPose() const;
+  Eigen::Isometry3d CameraPose() const { return onboard_camera_.X_WC(); }
 
  private:
-  const Scenario& scenario_;
   Plant& plant_;
-  std::unique_ptr<LightingControl> lighting_;
-  std::unique_ptr<Renderer> renderer_;
+  OnboardCamera onboard_camera_;
   LowLightCamera camera_;
   D435DepthModel depth_model_;
   ImuModel imu_;

@@ -1,7 +1,7 @@
 # Scenario config structs (plain structs with defaults and Validate, no YAML) and the strict
 # YAML loading and writing of them: the only place yaml-cpp is used.
 add_library(dve_scenario_config scenario_config.cc world_config.cc control_config.cc
-  reference_config.cc camera_noise_config.cc depth_noise_config.cc)
+  reference_config.cc camera_noise_config.cc depth_noise_config.cc assumed_sensors.cc)
 # Relative model paths in scenarios resolve against the repository root (world_config.h).
 target_compile_definitions(dve_scenario_config PRIVATE DVE_REPOSITORY_ROOT="${PROJECT_SOURCE_DIR}")
 target_include_directories(dve_scenario_config PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,9 @@ namespace dve {
 void DepthNoiseConfig::Validate() const {
   RequireInRange("baseline_m", baseline_m, 1e-3, 10.0);
   RequireInRange("stereo_focal_px", stereo_focal_px, 1.0, 1e5);
+  RequireInRange("depth_width_px", depth_width_px, 16, 10000);
+  RequireInRange("depth_height_px", depth_height_px, 16, 10000);
+  RequireInRange("color_offset_m", color_offset_m, -1.0, 1.0);
   RequireInRange("subpixel_sigma_px", subpixel_sigma_px, 0.0, 10.0);
   RequireInRange("disparity_step_px", disparity_step_px, 0.0, 1.0);
   RequireInRange("depth_unit_m", depth_unit_m, 1e-6, 0.1);
@@ -24,6 +27,9 @@ void DepthNoiseConfig::Validate() const {
                           FormatValue(edge_dropout_probability + flying_pixel_probability));
   }
   RequireInRange("grazing_hole_start_deg", grazing_hole_start_deg, 0.0, 90.0);
+  RequireInRange("static_disparity_sigma_px", static_disparity_sigma_px, 0.0, 10.0);
+  RequireInRange("static_correlation_px", static_correlation_px, 1.0, 1000.0);
+  RequireInRange("scale_error_sigma", scale_error_sigma, 0.0, 0.2);
 }
 
 }  // namespace dve

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/scenario/assumed_sensors.h"
 #include "sim/scenario/yaml_archive.h"
 
 namespace dve {
@@ -43,6 +44,9 @@ ParsedScenario Parse(const std::string& text, const std::string& file_label) {
     throw ScenarioError(std::move(problems));
   }
   parsed.key_lines = std::move(context.key_lines);
+  FillAssumedSensorModel(parsed.scenario, [&parsed](const std::string& key) {
+    return parsed.key_lines.count(key) > 0;
+  });
   return parsed;
 }
 

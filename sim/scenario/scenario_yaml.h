@@ -20,6 +20,8 @@ class ScenarioError : public std::runtime_error {
 };
 
 /// Reads a scenario from YAML text without validating values (for round-trip tools and tests).
+/// The estimator's assumed sensor keys the text leaves out take the sensors' values
+/// (assumed_sensors.h).
 /// `file_label` names the source in messages. Throws ScenarioError on malformed YAML, unknown
 /// or duplicate keys and wrong types.
 Scenario ParseScenarioYaml(const std::string& text, const std::string& file_label);

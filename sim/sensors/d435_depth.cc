@@ -27,72 +27,135 @@ inline double RoundNearest(double x) {
 /// Steps 3 and 5 of the model for one pixel: disparity noise, subpixel and depth quantisation.
 /// A pixel with no return (z = 0) gives an infinite disparity and so 0.
 struct Measurement {
-  double fb;        ///< f B of the stereo pair [px m]
-  double sigma_d;   ///< disparity noise [px]
-  double step;      ///< disparity step [px], 0 for none
-  double inv_step;  ///< 1 / step
-  double unit;      ///< depth unit [m]
-  double inv_unit;  ///< 1 / unit
+  double fb;           ///< f B of the stereo pair [px m]
+  double fb_reported;  ///< (1 + e) f B: what the unit's scale error makes of it [px m]
+  double sigma_d;      ///< disparity noise [px]
+  double step;         ///< disparity step [px], 0 for none
+  double inv_step;     ///< 1 / step
+  double unit;         ///< depth unit [m]
+  double inv_unit;     ///< 1 / unit
 
-  double operator()(double z, double unit_noise) const {
-    double disparity = fb / z + sigma_d * unit_noise;
+  double operator()(double z, double unit_noise, double static_offset) const {
+    double disparity = fb / z + sigma_d * unit_noise + static_offset;
     if (step > 0.0) disparity = RoundNearest(disparity * inv_step) * step;
-    return RoundNearest(fb / disparity * inv_unit) * unit;
+    return RoundNearest(fb_reported / disparity * inv_unit) * unit;
   }
 
   /// The whole row in single precision (four pixels per SSE instruction, and float division is
   /// much cheaper than double); branch-free, so the compiler vectorises it. Float keeps the
   /// disparity to 1e-6 px and the depth to 1 um, far below the 1/32 px and 1 mm steps.
-  void Row(const float* z, const float* unit_noise, int n, float* out) const {
+  void Row(const float* z, const float* unit_noise, const float* static_offset, int n,
+           float* out) const {
     constexpr float kMagic = 0x1.8p23f;  // as RoundNearest, for |x| < 2^22
     const auto round = [](float x) { return (x + kMagic) - kMagic; };
-    const float fb_f = static_cast<float>(fb), sigma_f = static_cast<float>(sigma_d);
+    const float fb_f = static_cast<float>(fb), fb_out = static_cast<float>(fb_reported);
+    const float sigma_f = static_cast<float>(sigma_d);
     const float step_f = static_cast<float>(step), inv_step_f = static_cast<float>(inv_step);
     const float unit_f = static_cast<float>(unit), inv_unit_f = static_cast<float>(inv_unit);
     if (step > 0.0) {
       for (int i = 0; i < n; ++i) {
-        const float disparity = round((fb_f / z[i] + sigma_f * unit_noise[i]) * inv_step_f) * step_f;
-        out[i] = round(fb_f / disparity * inv_unit_f) * unit_f;
+        const float raw = fb_f / z[i] + sigma_f * unit_noise[i] + static_offset[i];
+        const float disparity = round(raw * inv_step_f) * step_f;
+        out[i] = round(fb_out / disparity * inv_unit_f) * unit_f;
       }
     } else {
       for (int i = 0; i < n; ++i) {
-        const float disparity = fb_f / z[i] + sigma_f * unit_noise[i];
-        out[i] = round(fb_f / disparity * inv_unit_f) * unit_f;
+        const float disparity = fb_f / z[i] + sigma_f * unit_noise[i] + static_offset[i];
+        out[i] = round(fb_out / disparity * inv_unit_f) * unit_f;
       }
     }
   }
 };
 
+/// 1-D Gaussian kernel (CV_32F) of standard deviation `sigma_px`, scaled so that smoothing unit
+/// white noise with it along rows and columns leaves unit variance: the separable g x g leaves
+/// (sum g_i^2)^2, and dividing g by sqrt(sum g_i^2) restores 1.
+cv::Mat UnitVarianceKernel(double sigma_px) {
+  const int radius = static_cast<int>(std::ceil(3.0 * sigma_px));
+  cv::Mat kernel = cv::getGaussianKernel(2 * radius + 1, sigma_px, CV_64F);
+  kernel = kernel / std::sqrt(kernel.dot(kernel));
+  kernel.convertTo(kernel, CV_32F);
+  return kernel;
+}
+
+/// Fills `count` floats with independent zero-mean, unit-variance uniforms, four from each
+/// 64-bit output (16 bits each).
+void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
+  constexpr float kHalfWidth = 1.7320508075688772f;  // sqrt(3): variance 1
+  constexpr float kScale = 2.0f * kHalfWidth / 65536.0f;
+  std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    const std::uint64_t bits = stream.NextU64();
+    for (int k = 0; k < 4; ++k) {
+      out[i + k] = (static_cast<float>((bits >> (16 * k)) & 0xFFFF) + 0.5f) * kScale - kHalfWidth;
+    }
+  }
+  if (i < count) {
+    const std::uint64_t bits = stream.NextU64();
+    for (int k = 0; i < count; ++i, ++k) {
+      out[i] = (static_cast<float>((bits >> (16 * k)) & 0xFFFF) + 0.5f) * kScale - kHalfWidth;
+    }
+  }
+}
+
+/// A unit-variance Gaussian field of `size`, smoothed with `kernel` (white when empty); a view
+/// into `white` or `smooth`. Padding by the kernel radius gives border pixels the same
+/// statistics as inner ones. A smoothed field is a weighted sum of many white values (the
+/// 1.5 px kernel mixes the equivalent of 2 pi 1.5^2 = 14 of them), close to Gaussian whatever
+/// their own distribution: its excess kurtosis is the input's (-1.2 for a uniform) divided by
+/// that number, -0.09. So it is drawn from uniforms, four to a random word and several times
+/// cheaper than normals; a white field needs true normals.
+cv::Mat GaussianField(cv::Size size, const cv::Mat& kernel, RandomStream& stream, cv::Mat& white,
+                      cv::Mat& smooth) {
+  const int pad = kernel.empty() ? 0 : kernel.rows / 2;
+  white.create(size.height + 2 * pad, size.width + 2 * pad, CV_32FC1);
+  if (kernel.empty()) {
+    FillZigguratNormals(white.ptr<float>(0), white.total(), stream);
+    return white;
+  }
+  FillUnitUniforms(white.ptr<float>(0), white.total(), stream);
+  cv::sepFilter2D(white, smooth, CV_32F, kernel, kernel, cv::Point(-1, -1), 0.0,
+                  cv::BORDER_REPLICATE);
+  return smooth(cv::Rect(pad, pad, size.width, size.height));
+}
+
 }  // namespace
 
 D435DepthModel::D435DepthModel(const DepthNoiseConfig& config) : config_(config) {
   config_.Validate();
-  const double sigma = config_.correlation_length_px;
-  if (sigma > 0.0) {
-    const int radius = static_cast<int>(std::ceil(3.0 * sigma));
-    kernel_ = cv::getGaussianKernel(2 * radius + 1, sigma, CV_64F);
-    // Smoothing unit white noise with the separable kernel g x g leaves a variance of
-    // (sum g_i^2)^2; dividing g by sqrt(sum g_i^2) restores unit variance.
-    const double sum_sq = kernel_.dot(kernel_);
-    kernel_ = kernel_ / std::sqrt(sum_sq);
-    kernel_.convertTo(kernel_, CV_32F);
-  }
+  if (config_.correlation_length_px > 0.0) kernel_ = UnitVarianceKernel(config_.correlation_length_px);
 }
 
-double D435DepthModel::DepthSigma(double z) const {
-  return z * z * config_.subpixel_sigma_px / (config_.stereo_focal_px * config_.baseline_m);
+D435DepthModel::D435DepthModel(const DepthNoiseConfig& config, const CameraIntrinsics& color,
+                               RandomStream unit_stream)
+    : D435DepthModel(config) {
+  unit_intrinsics_ = color;
+  scale_error_ = config_.scale_error_sigma * unit_stream.Normal();
+  // The field lives on the depth imager; seen from the colour camera it is stretched by
+  // fx / f (its 15 mm parallax, under 6 px beyond 1 m, is small against the correlation).
+  // Drawn on a grid `step` times coarser, where the correlation spans 4 cells, and
+  // interpolated bilinearly: that keeps 98.5 % of the variance at a cell's centre, at a small
+  // fraction of the cost of the full-size kernel.
+  const double correlation_px =
+      config_.static_correlation_px * color.fx / config_.stereo_focal_px;
+  const int step = std::max(1, static_cast<int>(correlation_px / 4.0));
+  const cv::Size coarse((color.width_px + step - 1) / step + 1,
+                        (color.height_px + step - 1) / step + 1);
+  cv::Mat white, smooth;
+  const cv::Mat field = GaussianField(coarse, UnitVarianceKernel(correlation_px / step),
+                                      unit_stream, white, smooth);
+  cv::Mat fine;
+  cv::resize(field, fine, cv::Size(coarse.width * step, coarse.height * step), 0, 0,
+             cv::INTER_LINEAR);
+  static_disparity_px_ = fine(cv::Rect(0, 0, color.width_px, color.height_px)) *
+                         config_.static_disparity_sigma_px;
 }
+
+double D435DepthModel::DepthSigma(double z) const { return config_.stereo().DepthSigma(z); }
 
 cv::Mat D435DepthModel::NoiseField(cv::Size size, RandomStream& stream, cv::Mat& white,
                                    cv::Mat& smooth) const {
-  const int pad = kernel_.empty() ? 0 : kernel_.rows / 2;
-  // Padding by the kernel radius gives border pixels the same statistics as inner ones.
-  white.create(size.height + 2 * pad, size.width + 2 * pad, CV_32FC1);
-  FillZigguratNormals(white.ptr<float>(0), white.total(), stream);
-  if (kernel_.empty()) return white;
-  cv::sepFilter2D(white, smooth, CV_32F, kernel_, kernel_, cv::Point(-1, -1), 0.0,
-                  cv::BORDER_REPLICATE);
-  return smooth(cv::Rect(pad, pad, size.width, size.height));
+  return GaussianField(size, kernel_, stream, white, smooth);
 }
 
 namespace {
@@ -103,6 +166,9 @@ struct Scratch {
   cv::Mat white, smooth, near_depth, far_depth, no_return_as_far, fate;
   std::vector<double> xs, ys;
   std::vector<float> xs_f;
+  std::vector<float> view_a;  ///< per column: u + 1/2 of the left imager for a point at infinity
+  std::vector<float> zero_row;
+  std::vector<float> right_x;  ///< per pixel of a row: x / z as the right imager sees it
   std::vector<float> measured_row;
   std::vector<float> grazing_row;
   std::vector<std::uint8_t> artefact_row;
@@ -157,10 +223,16 @@ inline int NextFlagged(const std::uint8_t* flags, int c, int n) {
   return c;
 }
 
-/// What decides the fate of a pixel without artefacts (steps 3 to 5), as floats.
+/// What decides the fate of a pixel without artefacts (steps 3 to 5), as floats. With
+/// a = u_L + 1/2 of the left imager for a point at infinity (per column of the colour image),
+/// the point at depth z has u_L + 1/2 = a + f c / z (c = color_offset_m) and is seen by the
+/// right imager at u_R + 1/2 = a + f (c - B) / z; an image spans [-1/2, width - 1/2].
 struct Validity {
   bool left_band;
-  float band_fb;  ///< fx B [px m]: the left band is u < fx B / z - 1/2
+  bool row_outside;  ///< the whole row is above or below the left imager's view
+  float fc;          ///< f c [px m]
+  float f_band;      ///< f (B - c) [px m]: the left band is a z < f (B - c)
+  float width;       ///< the left imager's width [px]
   float min_range, max_range;
   float jump;  ///< edge_jump_fraction
 };
@@ -169,37 +241,72 @@ struct Validity {
 /// vectorises; artefact[c] = 1 marks the pixels with a return that are on a discontinuity or
 /// beyond the grazing start angle, which the caller then redoes one by one. Most pixels have
 /// no artefact, so this pass is the whole cost for them.
-void ValidRow(const Validity& v, const float* z, const float* measured, const float* near,
-              const float* far, const float* grazing, int n, float* out, std::uint8_t* fate,
-              std::uint8_t* artefact) {
+void ValidRow(const Validity& v, const float* view_a, const float* z, const float* measured,
+              const float* near, const float* far, const float* grazing, int n, float* out,
+              std::uint8_t* fate, std::uint8_t* artefact) {
   // Written with all-ones/all-zeros integer masks instead of conditions: GCC vectorises
   // that, not a chain of ?: (control flow).
   constexpr std::int32_t kNone = int(DepthPixelFate::kNoReturn);
   constexpr std::int32_t kOut = int(DepthPixelFate::kOutOfRange);
   constexpr std::int32_t kBand = int(DepthPixelFate::kLeftBand);
+  constexpr std::int32_t kUnseen = int(DepthPixelFate::kOutsideDepthView);
   static_assert(int(DepthPixelFate::kValid) == 0, "a valid pixel has no fate bits");
   const auto mask = [](bool b) { return -static_cast<std::int32_t>(b); };
   // The limits in locals: the stores below could alias `v`, which would force reloads.
   const std::int32_t band_on = mask(v.left_band);
-  const float band_fb = v.band_fb, min_range = v.min_range, max_range = v.max_range;
+  const std::int32_t row_outside = mask(v.row_outside);
+  const float fc = v.fc, f_band = v.f_band, width = v.width;
+  const float min_range = v.min_range, max_range = v.max_range;
   const float jump = v.jump;
   for (int c = 0; c < n; ++c) {
-    const float zc = z[c], mc = measured[c];
+    const float zc = z[c], mc = measured[c], az = view_a[c] * zc;
     const std::int32_t hit = mask(zc > 0.0f);
-    const std::int32_t band = band_on & mask((static_cast<float>(c) + 0.5f) * zc < band_fb);
+    // Outside the left imager (u_L + 1/2 < 0 or > width, times z), else in its left band.
+    const std::int32_t unseen =
+        band_on & (row_outside | mask(az + fc < 0.0f) | mask(az + fc > width * zc));
+    const std::int32_t band = band_on & ~unseen & mask(az < f_band);
     const std::int32_t in_range = mask((mc >= min_range) & (mc <= max_range));
-    // No return, else the band, else out of range, else valid.
-    fate[c] = static_cast<std::uint8_t>((~hit & kNone) | (hit & band & kBand) |
-                                        (hit & ~band & ~in_range & kOut));
+    // No return, else unseen, else the band, else out of range, else valid.
+    fate[c] = static_cast<std::uint8_t>((~hit & kNone) | (hit & unseen & kUnseen) |
+                                        (hit & band & kBand) |
+                                        (hit & ~unseen & ~band & ~in_range & kOut));
     std::int32_t out_bits;  // the measured depth where valid, else +0.0f (all bits zero)
     std::memcpy(&out_bits, &mc, sizeof out_bits);
-    out_bits &= hit & ~band & in_range;
+    out_bits &= hit & ~unseen & ~band & in_range;
     std::memcpy(&out[c], &out_bits, sizeof out_bits);
   }
   // A loop of its own: with these loads in the loop above, GCC 12 vectorises neither.
   for (int c = 0; c < n; ++c) {
     const bool edge = far[c] - near[c] > jump * near[c];
     artefact[c] = static_cast<std::uint8_t>((z[c] > 0.0f) & (edge | (grazing[c] > 0.0f)));
+  }
+}
+
+/// Step 4's occlusion test for one row: a pixel is hidden from the right imager when a pixel
+/// to its right (a nearer surface) covers it in the right image. `xs` are the normalised x of
+/// the colour columns, `shift` = c - B [m]; the right image's normalised x of a point is
+/// x / z + shift / z. Scanning from the right, the smallest such x so far is the centre of the
+/// leftmost covering pixel, whose footprint reaches half a pixel further. A pixel is hidden when
+/// its centre lies more than a quarter pixel inside that footprint, i.e. right of
+/// covered_from - `reach` (normalised, a quarter pixel): with that margin, neighbours on one
+/// plane, a pixel apart, never cover each other unless the right imager sees the plane beyond
+/// 75 deg from its ray, where grazing holes take most of it.
+/// Sets fate and output of the hidden pixels with a return. The left imager's own occlusion (the registration hole) lies inside this shadow:
+/// its shift c is smaller than c - B in magnitude, in the same direction.
+void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
+                  float* right_x, float* out, std::uint8_t* fate) {
+  for (int c = 0; c < n; ++c) {
+    // No return: +infinity, so that it never covers anything.
+    right_x[c] = z[c] > 0.0f ? xs[c] + shift / z[c] : std::numeric_limits<float>::infinity();
+  }
+  float covered_from = std::numeric_limits<float>::infinity();
+  for (int c = n - 1; c >= 0; --c) {
+    const float x = right_x[c];
+    if (x > covered_from - reach && x != std::numeric_limits<float>::infinity()) {
+      out[c] = 0.0f;
+      fate[c] = std::uint8_t(DepthPixelFate::kOcclusionShadow);
+    }
+    covered_from = std::min(covered_from, x);
   }
 }
 
@@ -220,6 +327,19 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   }
   const int rows = true_depth.rows;
   const int cols = true_depth.cols;
+  if (!static_disparity_px_.empty() &&
+      (k.width_px != unit_intrinsics_.width_px || k.height_px != unit_intrinsics_.height_px ||
+       k.fx != unit_intrinsics_.fx || k.fy != unit_intrinsics_.fy ||
+       k.cx != unit_intrinsics_.cx || k.cy != unit_intrinsics_.cy)) {
+    throw std::invalid_argument(
+        "D435DepthModel::Apply: the unit's static errors were drawn for other intrinsics");
+  }
+  if (k.width_px != cols || k.height_px != rows) {
+    throw std::invalid_argument("D435DepthModel::Apply: the intrinsics are for " +
+                                std::to_string(k.width_px) + "x" + std::to_string(k.height_px) +
+                                ", the depth image is " + std::to_string(cols) + "x" +
+                                std::to_string(rows));
+  }
   thread_local Scratch scratch;
   const cv::Mat noise = NoiseField(true_depth.size(), stream, scratch.white, scratch.smooth);
   // Nearest and farthest valid depth of each 3x3 neighbourhood (pixels with no return left
@@ -247,14 +367,27 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   for (int c = 0; c < cols; ++c) xs[c] = (c - k.cx) / k.fx;
   scratch.xs_f.assign(xs, xs + cols);
   for (int r = 0; r < rows; ++r) ys[r] = (r - k.cy) / k.fy;
+  // The left imager's u + 1/2 for a point at infinity on each colour column (principal point
+  // centred).
+  const double f_depth = config_.stereo_focal_px;
+  const double depth_cx = 0.5 * (config_.depth_width_px - 1);
+  const double depth_cy = 0.5 * (config_.depth_height_px - 1);
+  scratch.view_a.resize(cols);
+  for (int c = 0; c < cols; ++c) scratch.view_a[c] = static_cast<float>(f_depth * xs[c] + depth_cx + 0.5);
+  scratch.zero_row.assign(cols, 0.0f);
+  scratch.right_x.resize(cols);
 
   // Configuration in locals: the compiler cannot keep members in registers across the byte
   // stores below.
-  const double fb = config_.stereo_focal_px * config_.baseline_m;
-  const double band_fb = k.fx * config_.baseline_m;  // the band in the image's own pixels
+  const double fb = f_depth * config_.baseline_m;
   const double step = config_.disparity_step_px;
-  const Measurement measure{fb,   config_.subpixel_sigma_px, step, step > 0.0 ? 1.0 / step : 0.0,
-                            config_.depth_unit_m, 1.0 / config_.depth_unit_m};
+  const Measurement measure{fb,
+                            (1.0 + scale_error_) * fb,
+                            config_.subpixel_sigma_px,
+                            step,
+                            step > 0.0 ? 1.0 / step : 0.0,
+                            config_.depth_unit_m,
+                            1.0 / config_.depth_unit_m};
   const bool left_band = config_.left_band;
   const double min_range = config_.min_range_m;
   const double max_range = config_.max_range_m;
@@ -275,8 +408,19 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
 
   scratch.artefact_row.resize(cols);
   std::uint8_t* const artefact_row = scratch.artefact_row.data();
-  const Validity validity{left_band, static_cast<float>(band_fb), static_cast<float>(min_range),
-                          static_cast<float>(max_range), static_cast<float>(jump)};
+  const double c_off = config_.color_offset_m;
+  Validity validity{left_band,
+                    false,
+                    static_cast<float>(f_depth * c_off),
+                    static_cast<float>(f_depth * (config_.baseline_m - c_off)),
+                    static_cast<float>(config_.depth_width_px),
+                    static_cast<float>(min_range),
+                    static_cast<float>(max_range),
+                    static_cast<float>(jump)};
+  const bool occlusion = config_.occlusion_shadow;
+  const float shift = static_cast<float>(c_off - config_.baseline_m);
+  // Half a pixel of footprint less a quarter pixel of margin (OcclusionRow).
+  const float occlusion_reach = static_cast<float>(0.25 / k.fx);
 
   for (int r = 0; r < rows; ++r) {
     const float* z_row = true_depth.ptr<float>(r);
@@ -290,7 +434,11 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     const bool inner_row = r > 0 && r + 1 < rows;
     const double yc = ys[r];
     const double yu = ys[std::max(r - 1, 0)], yd = ys[std::min(r + 1, rows - 1)];
-    measure.Row(z_row, n_row, cols, measured_row);
+    const double v_depth = f_depth * yc + depth_cy;  // the row in the left imager
+    validity.row_outside = v_depth < -0.5 || v_depth > config_.depth_height_px - 0.5;
+    const float* s_row =
+        static_disparity_px_.empty() ? scratch.zero_row.data() : static_disparity_px_.ptr<float>(r);
+    measure.Row(z_row, n_row, s_row, cols, measured_row);
     // Border pixels have no normal: never grazing.
     if (inner_row) {
       GrazingRow(z_up, z_row, z_down, scratch.xs_f.data(), static_cast<float>(yu),
@@ -300,8 +448,8 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     } else {
       std::fill(grazing_row, grazing_row + cols, -1.0f);
     }
-    ValidRow(validity, z_row, measured_row, near_row, far_row, grazing_row, cols, o_row, f_row,
-             artefact_row);
+    ValidRow(validity, scratch.view_a.data(), z_row, measured_row, near_row, far_row, grazing_row,
+             cols, o_row, f_row, artefact_row);
     // The few pixels with an artefact, in raster order (the order of the uniform draws).
     for (int c = NextFlagged(artefact_row, 0, cols); c < cols;
          c = NextFlagged(artefact_row, c + 1, cols)) {
@@ -331,17 +479,23 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
       }
       if (outcome == DepthPixelFate::kValid) continue;  // ValidRow's result stands
       // 3. and 5. Noise and quantisation: ValidRow's, again for a flying pixel.
-      const double z_measured =
-          outcome == DepthPixelFate::kFlyingPixel ? measure(z, n_row[c]) : measured_row[c];
+      const double z_measured = outcome == DepthPixelFate::kFlyingPixel
+                                    ? measure(z, n_row[c], s_row[c])
+                                    : measured_row[c];
       // 4. Validity.
-      if (f_row[c] == std::uint8_t(DepthPixelFate::kLeftBand)) {  // ValidRow's band test
-        outcome = DepthPixelFate::kLeftBand;
+      if (f_row[c] == std::uint8_t(DepthPixelFate::kLeftBand) ||
+          f_row[c] == std::uint8_t(DepthPixelFate::kOutsideDepthView)) {  // ValidRow's tests
+        outcome = static_cast<DepthPixelFate>(f_row[c]);
       } else if (outcome == DepthPixelFate::kFlyingPixel &&
                  !(z_measured >= min_range && z_measured <= max_range)) {
         outcome = DepthPixelFate::kOutOfRange;
       }
       f_row[c] = std::uint8_t(outcome);
       o_row[c] = outcome == DepthPixelFate::kFlyingPixel ? static_cast<float>(z_measured) : 0.0f;
+    }
+    if (occlusion) {
+      OcclusionRow(z_row, scratch.xs_f.data(), shift, occlusion_reach, cols,
+                   scratch.right_x.data(), o_row, f_row);
     }
   }
 }

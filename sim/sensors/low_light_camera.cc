@@ -7,11 +7,12 @@
 namespace dve {
 namespace {
 
-// The Poisson pmf is evaluated over mean +- (12 sqrt(mean) + 12) and the read noise over
-// +- 10 sigma: the mass left outside is below 1e-20, far under the 2^-32 resolution of the
-// alias tables.
-constexpr double kPoissonSpan = 12.0;
-constexpr double kGaussSpan = 10.0;
+// The Poisson pmf is evaluated over mean +- (7 sqrt(mean) + 12) and the read noise over
+// +- 7 sigma: the mass left outside is below 1e-11, under the 2^-20 resolution of the alias
+// tables' coins.
+constexpr double kPoissonSpan = 7.0;
+constexpr double kPoissonMargin = 12.0;
+constexpr double kGaussSpan = 7.0;
 
 double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
@@ -48,7 +49,7 @@ std::vector<double> RawDnDistribution(const CameraNoiseConfig& c, double mean_el
     SpreadOverDn(1.0, 0.0, gain, sigma_dn, c.black_level_dn, max_dn, pmf);
     return pmf;
   }
-  const double spread = kPoissonSpan * std::sqrt(mean_electrons) + kPoissonSpan;
+  const double spread = kPoissonSpan * std::sqrt(mean_electrons) + kPoissonMargin;
   const auto k_lo = static_cast<std::int64_t>(std::max(0.0, std::floor(mean_electrons - spread)));
   const auto k_hi = static_cast<std::int64_t>(std::ceil(mean_electrons + spread));
   // Beyond this many electrons every read-out lands on the ADC's top code.
@@ -86,8 +87,9 @@ double LinearToSrgb(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
-double PhotonsPerPixel(const CameraNoiseConfig& c, double linear_value) {
-  return linear_value * c.illuminance_scale * c.white_photon_rate_per_s * c.exposure_s;
+double PhotonsPerPixel(const CameraNoiseConfig& c, double render_value, double light_level) {
+  return render_value * light_level * c.illuminance_scale * c.white_photon_rate_per_s *
+         c.exposure_s;
 }
 
 EmvaPrediction PredictEmva(const CameraNoiseConfig& c, double photons) {
@@ -102,11 +104,16 @@ EmvaPrediction PredictEmva(const CameraNoiseConfig& c, double photons) {
   return p;
 }
 
-LowLightCamera::LowLightCamera(const CameraNoiseConfig& config) : config_(config) {
+LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_level)
+    : config_(config), light_level_(light_level) {
   config_.Validate();
+  if (!(light_level >= 0.0 && std::isfinite(light_level))) {
+    throw std::invalid_argument("LowLightCamera: the light level must be finite and >= 0, got " +
+                                std::to_string(light_level));
+  }
   const double dark_e = config_.dark_current_e_per_s * config_.exposure_s;
   for (int code = 0; code < 256; ++code) {
-    const double photons = PhotonsPerPixel(config_, SrgbToLinear(code / 255.0));
+    const double photons = PhotonsPerPixel(config_, code / 255.0, light_level_);
     const std::vector<double> pmf =
         RawDnDistribution(config_, config_.quantum_efficiency * photons + dark_e);
     // Support: from the first to the last DN with non-zero probability.

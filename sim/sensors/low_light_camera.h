@@ -16,8 +16,10 @@ namespace dve {
 double SrgbToLinear(double encoded);
 double LinearToSrgb(double linear);
 
-/// Mean photons per pixel and exposure, mu_p, for a linear render value in [0, 1].
-double PhotonsPerPixel(const CameraNoiseConfig& config, double linear_value);
+/// Mean photons per pixel and exposure, mu_p, for a render value in [0, 1] (linear in the
+/// light) under a scene light level `light_level` (world.lighting.light_scale).
+double PhotonsPerPixel(const CameraNoiseConfig& config, double render_value,
+                       double light_level = 1.0);
 
 /// What EMVA 1288's linear model predicts for the raw output of one pixel receiving `photons`
 /// (mu_p) per exposure, below saturation and clipping.
@@ -42,14 +44,16 @@ struct CameraImage {
 /// The camera model for one configuration. Construction tabulates, for each of the 256 possible
 /// values of an 8-bit render, the exact distribution of the ADC output (Poisson photo-electrons
 /// and dark current, Gaussian read noise, full-well clip, gain, offset, rounding and ADC clip)
-/// as an alias table; Apply then draws every value with 32 random bits. All three
+/// as an alias table; Apply then draws every value with 32 random bits (a table holds at most
+/// 4096 entries, 12 of the bits, so 20 are left for the coin). All three
 /// channels share the sensor constants. Apply is a pure function of (render, config, stream).
 class LowLightCamera {
  public:
-  /// Throws ConfigError when `config` is invalid.
-  explicit LowLightCamera(const CameraNoiseConfig& config);
+  /// `light_level`: the scene light factor the render leaves out (OnboardCamera::light_level).
+  /// Throws ConfigError when `config` is invalid, std::invalid_argument for a negative level.
+  explicit LowLightCamera(const CameraNoiseConfig& config, double light_level = 1.0);
 
-  /// `rendered_bgr`: CV_8UC3, sRGB-encoded render of the scene at its nominal lighting.
+  /// `rendered_bgr`: CV_8UC3 render, linear in the light, without the light level.
   /// Throws std::invalid_argument for any other image type.
   CameraImage Apply(const cv::Mat& rendered_bgr, RandomStream& stream) const;
   /// The same, writing into `out`, whose buffers are reused when they already have the right
@@ -60,6 +64,7 @@ class LowLightCamera {
   double OutputProbability(int code, int dn) const;
 
   const CameraNoiseConfig& config() const { return config_; }
+  double light_level() const { return light_level_; }
 
  private:
   struct Level {
@@ -78,6 +83,7 @@ class LowLightCamera {
   };
 
   CameraNoiseConfig config_;
+  double light_level_ = 1.0;
   std::array<Level, 256> levels_{};
   std::vector<double> probability_;  ///< P(DN) over each level's support
   std::vector<AliasEntry> entries_;

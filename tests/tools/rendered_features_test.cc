@@ -72,7 +72,7 @@ TEST(RenderedFeaturesTest, BoxOnFloorInDarknessGivesDepthKeypointsOnlyAtCorners)
 // room at light 0.05, scored against the true correspondences over five frame pairs.
 TEST(RenderedFeaturesTest, DarkRoomConsecutiveFramesMatchWithHighPrecision) {
   cv::setNumThreads(1);
-  RenderedWorld world(WorldConfig{}, RenderConfig{});
+  RenderedWorld world(Scenario{});
   LightingConfig dim;
   dim.light_scale = 0.05;
   FeatureExtractor extractor(FeaturesConfig{});

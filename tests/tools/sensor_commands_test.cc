@@ -32,15 +32,15 @@ TEST(SensorCommandsTest, DarkNoiseCalibrationPrintsAndWritesTheSameIdn) {
   const std::string out = ::testing::TempDir() + "dark_noise.yaml";
   const auto r = RunDve("calibrate dark-noise " + scenario + " --frames 3 --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  // Lights off: the render itself is black, so all of I_DN is the camera's dark noise.
-  EXPECT_THAT(r.output, HasSubstr("brightest rendered value 0 of 255"));
+  // Lights off: no photons reach the sensor, so all of I_DN is the camera's dark noise.
+  EXPECT_THAT(r.output, HasSubstr("light level 0 (no photons reach the sensor)"));
   std::smatch printed;
   ASSERT_TRUE(std::regex_search(r.output, printed, std::regex("I_DN = ([0-9.]+) DN"))) << r.output;
   const std::string file = ReadFile(out);
   EXPECT_THAT(file, HasSubstr("estimator:\n  features:\n    brand:\n      dark_noise_intensity: " +
                               printed[1].str() + "\n"));
-  // The preset's dark frame: raw mean 4.27 DN over a 4 DN black level with 1.22 DN noise, so
-  // after black-level subtraction and sRGB encoding the grey mean is a few DN, never 0.
+  // The preset's dark frame: raw mean 68.4 DN over a 64 DN black level with 19 DN noise (12
+  // bits), so after black-level subtraction and sRGB encoding the grey mean is a few DN, never 0.
   const double i_dn = std::stod(printed[1].str());
   EXPECT_GT(i_dn, 1.0);
   EXPECT_LT(i_dn, 20.0);
@@ -71,6 +71,7 @@ TEST(SensorCommandsTest, SensorsWritesEveryImage) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
   }
   EXPECT_THAT(r.output, HasSubstr("left band"));
+  EXPECT_THAT(r.output, HasSubstr("shadow"));
 }
 
 TEST(SensorCommandsTest, BenchSensorsReportsTheMedians) {

@@ -36,7 +36,7 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = BenchGroup(app).add_subcommand(
       "sensors", "Low-light camera plus D435 depth model on one 640x480 dark-room frame, one core");
   auto frames = std::make_shared<int>(50);
-  auto target_ms = std::make_shared<double>(5.0);
+  auto target_ms = std::make_shared<double>(4.0);
   command->add_option("--frames", *frames, "Frames to time (the median is reported)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--target-ms", *target_ms,
@@ -46,15 +46,18 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
     // The input: one render of the default scenario (the dark room from the start pose).
     Scenario scenario;
     scenario.Validate();
-    const RgbdFrame frame = [&scenario] {
+    double light_level = 1.0;
+    const RgbdFrame frame = [&scenario, &light_level] {
       SensorScene scene = MakeSensorScene(scenario, scenario.world.lighting);
-      return scene.renderer->Render();
+      light_level = scene.camera->light_level();
+      return scene.camera->Render();
     }();
     const cv::Mat& render = frame.color;
     const cv::Mat& truth = frame.depth;
     const CameraIntrinsics& k = frame.intrinsics;
-    const LowLightCamera camera(CameraNoiseConfig{});
-    const D435DepthModel depth(DepthNoiseConfig{});
+    // The models as a run makes them, every effect at its default.
+    const LowLightCamera camera(scenario.sensors.camera, light_level);
+    const D435DepthModel depth(scenario.sensors.depth, k, RandomStream(1, "depth_unit"));
     RandomStream camera_stream(1, "camera"), depth_stream(1, "depth"), baseline_stream(1, "base");
     std::vector<double> camera_ms, depth_ms, total_ms, baseline_ms, wall_ms;
     cv::Mat noise(truth.size(), CV_32FC1);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -35,22 +36,19 @@ int RunDarkNoise(const std::string& scenario_path, int frames, const std::string
   cv::setNumThreads(1);
   const Scenario scenario = LoadScenarioFile(scenario_path);
   SensorScene scene = MakeSensorScene(scenario, LightsOff(scenario.world.lighting));
-  const LowLightCamera camera(scenario.sensors.camera);
+  const LowLightCamera camera(scenario.sensors.camera, scene.camera->light_level());
   RandomStream stream(scenario.seed, kStream);
 
   // Statistics of the grey image the front end sees: over all pixels of all frames, and of
   // the per-frame means.
   double sum = 0.0, sum_sq = 0.0, frame_sum = 0.0, frame_sum_sq = 0.0;
-  double frame_min = 1e9, frame_max = -1e9, render_max = 0.0;
+  double frame_min = 1e9, frame_max = -1e9;
   double pixels = 0.0;
   CameraImage image;
   cv::Mat grey;
   for (int i = 0; i < frames; ++i) {
     scene.HoverUntil(i * scenario.rates.camera_period_ns());
-    const RgbdFrame frame = scene.renderer->Render();
-    double render_frame_max = 0.0;
-    cv::minMaxLoc(frame.color.reshape(1), nullptr, &render_frame_max);
-    render_max = std::max(render_max, render_frame_max);
+    const RgbdFrame frame = scene.camera->Render();
     camera.Apply(frame.color, stream, image);
     cv::cvtColor(image.bgr, grey, cv::COLOR_BGR2GRAY);
     cv::Scalar mean, stddev;
@@ -70,10 +68,13 @@ int RunDarkNoise(const std::string& scenario_path, int frames, const std::string
   const double frame_std =
       std::sqrt(std::max(0.0, frame_sum_sq / frames - frame_mean * frame_mean));
   const EmvaPrediction raw = PredictEmva(scenario.sensors.camera, 0.0);
-  const CameraIntrinsics& k = scene.renderer->intrinsics();
+  const CameraIntrinsics& k = scene.camera->renderer().intrinsics();
 
-  std::ofstream out(out_path);
-  if (!out) throw std::runtime_error("cannot write " + out_path);
+  // Written under a temporary name and renamed, so that a failed write leaves no file that
+  // looks complete.
+  const std::string partial_path = out_path + ".partial";
+  std::ofstream out(partial_path);
+  if (!out) throw std::runtime_error("cannot write " + partial_path);
   out << "# I_DN from `dve calibrate dark-noise " << scenario_path << "`: the mean 8-bit grey\n"
       << "# level of " << frames << " frames of " << k.width_px << "x" << k.height_px
       << " rendered with every light off, after the camera model (sensors.camera),\n"
@@ -84,12 +85,14 @@ int RunDarkNoise(const std::string& scenario_path, int frames, const std::string
       << "estimator:\n  features:\n    brand:\n      dark_noise_intensity: " << Format(i_dn)
       << "\n";
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + out_path);
+  if (!out) throw std::runtime_error("cannot write " + partial_path);
+  std::filesystem::rename(partial_path, out_path);
 
   std::printf("dve calibrate dark-noise: %d frames of %dx%d from camera '%s', every light off (%s)\n",
               frames, k.width_px, k.height_px, scenario.render.camera.c_str(),
-              scene.renderer->egl().renderer().c_str());
-  std::printf("  brightest rendered value %.0f of 255 (0: the render is black)\n", render_max);
+              scene.camera->renderer().egl().renderer().c_str());
+  std::printf("  light level %g%s\n", scene.camera->light_level(),
+              scene.camera->light_level() == 0.0 ? " (no photons reach the sensor)" : "");
   std::printf("  I_DN = %s DN (mean grey level of the dark frames, 8 bit)\n", Format(i_dn).c_str());
   std::printf("  spread: pixel std %s DN; frame means %s to %s DN (std %s DN)\n",
               Format(pixel_std).c_str(), Format(frame_min).c_str(), Format(frame_max).c_str(),

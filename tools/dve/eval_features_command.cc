@@ -149,7 +149,7 @@ bool WritePlot(const std::string& dir, const std::vector<Row>& rows,
 int RunEval(const EvalOptions& o) {
   cv::setNumThreads(1);
   const Scenario scenario = LoadScenarioFile(o.scenario);
-  RenderedWorld world(scenario.world, scenario.render);
+  RenderedWorld world(scenario);
   std::vector<Method> methods = Methods(scenario.estimator.features);
   const MatchConfig& match = scenario.estimator.features.match;
   const double yaw0 = scenario.world.start_yaw_deg * M_PI / 180.0;

@@ -22,40 +22,12 @@
 #include "sim/scenario/scenario_yaml.h"
 #include "tools/dve/commands.h"
 #include "tools/dve/png_file.h"
+#include "tools/dve/sensor_scene.h"
 
 namespace dve::cli {
 namespace {
 
 constexpr double kPreviewMaxDepthM = 8.0;  // the dark room's diagonal is 9 m
-
-// The plant at the scenario's start pose with its camera mount and lighting applied, and a
-// renderer for its camera.
-struct Scene {
-  std::unique_ptr<Plant> plant;
-  std::unique_ptr<LightingControl> lighting;
-  std::unique_ptr<Renderer> renderer;
-};
-
-Scene MakeScene(const Scenario& scenario) {
-  Scene scene;
-  const WorldConfig& world = scenario.world;
-  scene.plant = std::make_unique<Plant>(
-      Plant::Load(WorldModelFiles(world),
-                  scenario.rates.physics_period_ns()));
-  const Eigen::Quaterniond q_WB(
-      Eigen::AngleAxisd(world.start_yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
-  scene.plant->Reset(world.start_p_WB, q_WB);
-  scene.plant->SetCameraPitch(scenario.render.camera,
-                              scenario.render.camera_pitch_deg * M_PI / 180.0);
-  scene.lighting = std::make_unique<LightingControl>(scene.plant->mujoco().model());
-  try {
-    scene.lighting->Apply(world.lighting);
-  } catch (const ConfigError& e) {
-    throw ConfigError("world.lighting." + e.key_path(), e.problem());
-  }
-  scene.renderer = std::make_unique<Renderer>(scene.plant->mujoco(), scenario.render);
-  return scene;
-}
 
 std::string Numbered(const std::string& stem, int index) {
   char name[64];
@@ -72,32 +44,31 @@ nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
 int RunRender(const std::string& scenario_path, const std::string& out_dir, int frames) {
   cv::setNumThreads(1);
   const Scenario scenario = LoadScenarioFile(scenario_path);
-  Scene scene = MakeScene(scenario);
+  SensorScene scene = MakeSensorScene(scenario, scenario.world.lighting);
   Plant& plant = *scene.plant;
+  Renderer& renderer = scene.camera->renderer();
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path out(out_dir);
   std::ofstream(out / "scenario.yaml") << ScenarioToYaml(scenario);
 
   // Until the scenario has a trajectory, the vehicle hovers at its start pose under the hover
   // command, and frames are taken at the camera rate.
-  const Eigen::VectorXd hover = Eigen::VectorXd::Constant(plant.RotorCount(), plant.HoverThrustN());
   const TimeNs camera_period = scenario.rates.camera_period_ns();
-  const CameraIntrinsics& k = scene.renderer->intrinsics();
+  const CameraIntrinsics& k = renderer.intrinsics();
   nlohmann::json index = {
       {"scenario", scenario.name},
-      {"renderer", scene.renderer->egl().renderer()},
-      {"egl_platform", scene.renderer->egl().platform()},
+      {"renderer", renderer.egl().renderer()},
+      {"egl_platform", renderer.egl().platform()},
+      {"light_level", scene.camera->light_level()},
+      {"rgb_png", "the render, linear in the light, without the light level (camera model's photons)"},
       {"intrinsics",
        {{"width_px", k.width_px}, {"height_px", k.height_px}, {"fx", k.fx}, {"fy", k.fy},
         {"cx", k.cx}, {"cy", k.cy}}},
       {"depth_png", "uint16 millimetres, 0 = no return"},
       {"frames", nlohmann::json::array()}};
   for (int i = 0; i < frames; ++i) {
-    while (plant.time_ns() < i * camera_period) {
-      plant.SetRotorCommands(hover);
-      plant.Step();
-    }
-    const RgbdFrame frame = scene.renderer->Render();
+    scene.HoverUntil(i * camera_period);
+    const RgbdFrame frame = scene.camera->Render();
     WritePng(out / Numbered("rgb", i), frame.color);
     WritePng(out / Numbered("depth", i), DepthToMillimetres(frame.depth));
     WritePng(out / Numbered("depth_preview", i), DepthPreview(frame.depth, kPreviewMaxDepthM));
@@ -110,7 +81,7 @@ int RunRender(const std::string& scenario_path, const std::string& out_dir, int 
   std::ofstream(out / "frames.json") << index.dump(2) << "\n";
   std::cout << "dve render: " << frames << " frame(s) of " << k.width_px << "x" << k.height_px
             << " from camera '" << scenario.render.camera << "' to " << out_dir << " ("
-            << scene.renderer->egl().renderer() << ", " << scene.renderer->egl().platform()
+            << renderer.egl().renderer() << ", " << renderer.egl().platform()
             << "); depth preview range 0-" << kPreviewMaxDepthM << " m\n";
   return kExitSuccess;
 }
@@ -163,8 +134,8 @@ int RunBenchRender(int frames, bool shadows) {
   Scenario scenario;  // defaults: the dark room, the hexarotor, 640 x 480, light scale 1
   scenario.render.shadows = shadows;
   scenario.Validate();
-  Scene scene = MakeScene(scenario);
-  Renderer& renderer = *scene.renderer;
+  SensorScene scene = MakeSensorScene(scenario, scenario.world.lighting);
+  Renderer& renderer = scene.camera->renderer();
   MujocoModel& model = scene.plant->mujoco();
   renderer.egl().MakeCurrent();
   BareRenderLoop bare(model, model.RequireId(mjOBJ_CAMERA, scenario.render.camera),

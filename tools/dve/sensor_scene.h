@@ -3,18 +3,17 @@
 #include <memory>
 
 #include "sim/physics/plant.h"
-#include "sim/render/lighting.h"
-#include "sim/render/renderer.h"
+#include "sim/render/onboard_camera.h"
 #include "sim/scenario/scenario_config.h"
 
 namespace dve::cli {
 
-/// A scenario's vehicle held at its start pose in its world, lit by `lighting`, with a renderer
-/// for its camera: what `dve calibrate dark-noise` and `dve sensors` look through.
+/// A scenario's vehicle held at its start pose in its world, lit by `lighting`, with its
+/// onboard camera: what `dve calibrate dark-noise`, `dve sensors` and `dve render` look
+/// through.
 struct SensorScene {
   std::unique_ptr<Plant> plant;
-  std::unique_ptr<LightingControl> lighting;
-  std::unique_ptr<Renderer> renderer;
+  std::unique_ptr<OnboardCamera> camera;
 
   /// Steps the plant under the hover command until its clock reaches `t_ns`.
   void HoverUntil(TimeNs t_ns);

@@ -41,6 +41,8 @@ const FateStyle kFates[] = {
     {DepthPixelFate::kEdgeDropout, "edge dropout", {0, 0, 255}},
     {DepthPixelFate::kFlyingPixel, "flying pixel", {255, 0, 255}},
     {DepthPixelFate::kGrazingHole, "grazing hole", {0, 255, 0}},
+    {DepthPixelFate::kOcclusionShadow, "shadow", {0, 128, 255}},
+    {DepthPixelFate::kOutsideDepthView, "unseen", {128, 0, 128}},
 };
 
 cv::Mat FateMap(const cv::Mat& fate, const cv::Mat& depth) {
@@ -65,17 +67,18 @@ int RunSensors(const std::string& scenario_path, const std::string& out_dir,
   cv::setNumThreads(1);
   const Scenario scenario = LoadScenarioFile(scenario_path);
   SensorScene scene = MakeSensorScene(scenario, scenario.world.lighting);
-  const RgbdFrame frame = scene.renderer->Render();
+  const RgbdFrame frame = scene.camera->Render();
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path out(out_dir);
   WritePng(out / "render.png", frame.color);
   std::printf("dve sensors: one %dx%d frame of '%s' to %s\n", frame.color.cols, frame.color.rows,
               scenario.name.c_str(), out_dir.c_str());
-  std::printf("  render: mean grey %.2f\n", MeanGrey(frame.color));
+  std::printf("  render: mean grey %.2f (light level %g left out, in photons instead)\n",
+              MeanGrey(frame.color), scene.camera->light_level());
   for (const double scale : scales) {
     CameraNoiseConfig config = scenario.sensors.camera;
     config.illuminance_scale = scale;
-    const LowLightCamera camera(config);  // validates the scale
+    const LowLightCamera camera(config, scene.camera->light_level());  // validates the scale
     RandomStream stream(scenario.seed, "camera");
     const CameraImage image = camera.Apply(frame.color, stream);
     char name[64];
@@ -84,7 +87,8 @@ int RunSensors(const std::string& scenario_path, const std::string& out_dir,
     std::printf("  camera at illuminance scale %g: mean grey %.2f -> %s\n", scale,
                 MeanGrey(image.bgr), name);
   }
-  const D435DepthModel depth_model(scenario.sensors.depth);
+  const D435DepthModel depth_model(scenario.sensors.depth, frame.intrinsics,
+                                   RandomStream(scenario.seed, "depth_unit"));
   RandomStream depth_stream(scenario.seed, "depth");
   cv::Mat fate;
   const cv::Mat depth = depth_model.Apply(frame.depth, frame.intrinsics, depth_stream, &fate);
@@ -94,7 +98,7 @@ int RunSensors(const std::string& scenario_path, const std::string& out_dir,
   WritePng(out / "depth_fate.png", FateMap(fate, depth));
   std::printf("  depth: noisy preview, 16-bit mm and fate map (grey valid, black no return, "
               "blue out of range, yellow left band, red edge dropout, magenta flying pixel, "
-              "green grazing hole)\n");
+              "green grazing hole, orange occlusion shadow, purple unseen by the left imager)\n");
   for (const FateStyle& style : kFates) {
     std::printf("    %-13s %6d px\n", style.name,
                 cv::countNonZero(fate == static_cast<int>(style.fate)));

@@ -1,25 +1,19 @@
 #include "tools/feature_eval/rendered_world.h"
 
-#include <cmath>
-
 namespace dve {
 
-RenderedWorld::RenderedWorld(const WorldConfig& world, const RenderConfig& render)
-    : camera_(render.camera),
-      plant_(Plant::Load(WorldModelFiles(world),
-                         1'000'000)),
-      lighting_(plant_.mujoco().model()) {
-  plant_.SetCameraPitch(render.camera, render.camera_pitch_deg * M_PI / 180.0);
-  renderer_ = std::make_unique<Renderer>(plant_.mujoco(), render);
-}
+RenderedWorld::RenderedWorld(const Scenario& scenario)
+    : plant_(LoadPlantAtStart(scenario)),
+      camera_(std::make_unique<OnboardCamera>(plant_, scenario.render, scenario.world.lighting)) {}
 
 RenderedView RenderedWorld::Render(const Eigen::Vector3d& p_WB, double yaw_rad,
                                    const LightingConfig& light) {
   plant_.Reset(p_WB, Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ())));
-  lighting_.Apply(light);
+  camera_->SetLighting(light);
   RenderedView view;
-  view.frame = renderer_->Render();
-  view.X_WC = plant_.CameraPose(camera_);
+  view.frame = camera_->Render();
+  view.frame.color.convertTo(view.frame.color, CV_8UC3, camera_->light_level());
+  view.X_WC = camera_->X_WC();
   return view;
 }
 

@@ -7,3 +7,4 @@ set_tests_properties(egl_context_failure_test PROPERTIES LABELS component ENVIRO
 dve_test(renderer_test renderer_test.cc LIBS dve_render opencv_imgproc LABELS component)
 dve_test(dark_room_test dark_room_test.cc LIBS dve_render opencv_imgproc opencv_features2d LABELS component)
 dve_test(flight_arena_test flight_arena_test.cc LIBS dve_render opencv_imgproc opencv_features2d LABELS component)
+dve_test(onboard_camera_test onboard_camera_test.cc LIBS dve_render dve_sensors LABELS component)

@@ -4,3 +4,4 @@ dve_test(reference_config_test reference_config_test.cc LIBS dve_scenario LABELS
 dve_test(estimator_config_test estimator_config_test.cc LIBS dve_scenario LABELS unit)
 dve_test(sensor_noise_config_test sensor_noise_config_test.cc LIBS dve_scenario LABELS unit)
 dve_test(world_config_test world_config_test.cc LIBS dve_scenario LABELS unit)
+dve_test(assumed_sensors_test assumed_sensors_test.cc LIBS dve_scenario LABELS unit)

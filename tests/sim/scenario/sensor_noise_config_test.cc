@@ -50,8 +50,8 @@ INSTANTIATE_TEST_SUITE_P(
                        "bad.yaml:3: sensors.camera.analog_gain: must be in [0.001, 10000], got 0"},
         ValidationCase{"sensors:\n  camera:\n    adc_bits: 16\n",
                        "bad.yaml:3: sensors.camera.adc_bits: must be in [8, 12], got 16"},
-        ValidationCase{"sensors:\n  camera:\n    black_level_dn: 255\n",
-                       "bad.yaml:3: sensors.camera.black_level_dn: must be in [0, 254], got 255"},
+        ValidationCase{"sensors:\n  camera:\n    black_level_dn: 4095\n",
+                       "bad.yaml:3: sensors.camera.black_level_dn: must be in [0, 4094], got 4095"},
         ValidationCase{"sensors:\n  camera:\n    output_gamma: rec709\n",
                        "bad.yaml:3: sensors.camera.output_gamma: must be one of {srgb, linear}, "
                        "got 'rec709'"},

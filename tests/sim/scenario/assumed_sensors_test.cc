@@ -1,0 +1,71 @@
+// The estimator's sensor constants come from the scenario's sensors: one spec, one formula.
+#include "sim/scenario/assumed_sensors.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/scenario/scenario_yaml.h"
+
+namespace dve {
+namespace {
+
+TEST(AssumedSensorsTest, ChangingTheD435BaselineMovesEverySigmaZ) {
+  const Scenario nominal = LoadScenarioYaml("name: nominal\n", "nominal.yaml");
+  const Scenario wide =
+      LoadScenarioYaml("name: wide\nsensors:\n  depth:\n    baseline_m: 0.1\n", "wide.yaml");
+  for (const double z : {0.5, 2.0, 6.0}) {
+    const double truth = wide.sensors.depth.stereo().DepthSigma(z);
+    // The front end's depth score and the filter's depth noise use the simulated D435's.
+    EXPECT_DOUBLE_EQ(wide.estimator.features.depth.DepthError(z), truth) << "z = " << z;
+    EXPECT_DOUBLE_EQ(wide.estimator.filter.depth.stereo().DepthSigma(z), truth) << "z = " << z;
+    // Twice the baseline halves the noise, in all three.
+    EXPECT_DOUBLE_EQ(2.0 * truth, nominal.sensors.depth.stereo().DepthSigma(z)) << "z = " << z;
+    EXPECT_DOUBLE_EQ(2.0 * wide.estimator.features.depth.DepthError(z),
+                     nominal.estimator.features.depth.DepthError(z));
+    EXPECT_DOUBLE_EQ(2.0 * wide.estimator.filter.depth.stereo().DepthSigma(z),
+                     nominal.estimator.filter.depth.stereo().DepthSigma(z));
+  }
+}
+
+TEST(AssumedSensorsTest, EveryAssumedKeyFollowsItsSensorKey) {
+  const Scenario s = LoadScenarioYaml(
+      "name: other_sensors\n"
+      "sensors:\n"
+      "  imu: {gyro_noise_density: 1.0e-4, gyro_bias_random_walk: 2.0e-5,\n"
+      "        accel_noise_density: 2.0e-3, accel_bias_random_walk: 1.0e-4}\n"
+      "  depth: {stereo_focal_px: 424.2, baseline_m: 0.055, subpixel_sigma_px: 0.1}\n",
+      "other.yaml");
+  const FilterConfig& f = s.estimator.filter;
+  EXPECT_EQ(f.imu_noise.gyro_noise_density, 1.0e-4);
+  EXPECT_EQ(f.imu_noise.gyro_bias_random_walk, 2.0e-5);
+  EXPECT_EQ(f.imu_noise.accel_noise_density, 2.0e-3);
+  EXPECT_EQ(f.imu_noise.accel_bias_random_walk, 1.0e-4);
+  EXPECT_EQ(f.depth.focal_px, 424.2);
+  EXPECT_EQ(f.depth.baseline_m, 0.055);
+  EXPECT_EQ(f.depth.subpixel_px, 0.1);
+  const DepthScoreConfig& d = s.estimator.features.depth;
+  EXPECT_EQ(d.stereo_focal_px, 424.2);
+  EXPECT_EQ(d.stereo_baseline_m, 0.055);
+  EXPECT_EQ(d.stereo_subpixel_px, 0.1);
+  EXPECT_EQ(AssumedSensorKeys().size(), 10u);
+}
+
+TEST(AssumedSensorsTest, AnExplicitEstimatorKeyIsAMisSpecification) {
+  // The estimator believes a quieter D435 than the one it gets; everything else follows.
+  const Scenario s = LoadScenarioYaml(
+      "name: quieter\n"
+      "sensors:\n  depth: {subpixel_sigma_px: 0.12}\n"
+      "estimator:\n  filter:\n    depth: {subpixel_px: 0.04}\n",
+      "quieter.yaml");
+  EXPECT_EQ(s.sensors.depth.subpixel_sigma_px, 0.12);
+  EXPECT_EQ(s.estimator.filter.depth.subpixel_px, 0.04);
+  EXPECT_EQ(s.estimator.features.depth.stereo_subpixel_px, 0.12);
+  // The resolved scenario holds both and loads back to the same values.
+  const Scenario again = LoadScenarioYaml(ScenarioToYaml(s), "resolved.yaml");
+  EXPECT_EQ(again.sensors.depth.subpixel_sigma_px, 0.12);
+  EXPECT_EQ(again.estimator.filter.depth.subpixel_px, 0.04);
+  EXPECT_EQ(again.estimator.features.depth.stereo_subpixel_px, 0.12);
+  EXPECT_EQ(ScenarioToYaml(again), ScenarioToYaml(s));
+}
+
+}  // namespace
+}  // namespace dve
