@@ -1,9 +1,11 @@
 #include "sim/scenario/scenario_yaml.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "sim/scenario/assumed_sensors.h"
 #include "sim/scenario/yaml_archive.h"
 
 namespace dve {
@@ -94,6 +96,9 @@ ParsedScenario Parse(const std::string& text, const std::string& file_label,
     throw ScenarioError(std::move(problems));
   }
   parsed.key_lines = std::move(context.key_lines);
+  FillAssumedSensorModel(parsed.scenario, [&parsed](const std::string& key) {
+    return parsed.key_lines.count(key) > 0;
+  });
   return parsed;
 }
 
@@ -147,6 +152,10 @@ Scenario LoadScenarioYaml(const std::string& text, const std::string& file_label
 
 Scenario LoadScenarioFile(const std::string& path,
                           const std::vector<ScenarioOverride>& overrides) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw ScenarioError({path + ": cannot open the scenario file (not a readable file)"});
+  }
   std::ifstream file(path);
   if (!file) throw ScenarioError({path + ": cannot open the scenario file"});
   std::ostringstream text;

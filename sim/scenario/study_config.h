@@ -33,5 +33,7 @@ struct StudyConfig {
 /// loaded with its overrides, so a sweep key that the scenario loader refuses fails here, before
 /// anything runs. Throws ScenarioError listing every problem.
 StudyConfig LoadStudyFile(const std::string& path);
+/// The same from YAML text; `file_label` names it in messages.
+StudyConfig LoadStudyYaml(const std::string& text, const std::string& file_label);
 
 }  // namespace dve

@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -256,13 +257,22 @@ class StudyReader {
 }  // namespace
 
 StudyConfig LoadStudyFile(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw ScenarioError({path + ": cannot open the study file (not a readable file)"});
+  }
   std::ifstream file(path);
   if (!file) throw ScenarioError({path + ": cannot open the study file"});
   std::ostringstream text;
   text << file.rdbuf();
+  return LoadStudyYaml(text.str(), path);
+}
+
+StudyConfig LoadStudyYaml(const std::string& text, const std::string& file_label) {
+  const std::string& path = file_label;
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ScenarioError({path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " +
                          e.msg});

@@ -46,7 +46,8 @@ std::string Csv(const StudyStatistics& statistics) {
   for (RunOutcome o : kAllOutcomes) out << ",rate_" << OutcomeName(o);
   out << ",ate_median_m,ate_mean_m,ate_p90_m,drift_median_percent,drift_mean_percent,"
          "drift_p90_percent,tracking_median_m,tracking_mean_m,tracking_p90_m,"
-         "failure_t_median_s,criteria_met\n";
+         "failure_t_median_s,map_accuracy_p90_median_m,map_completeness_p90_median_m,"
+         "criteria_met\n";
   for (const CellStatistics& c : statistics.cells) {
     out << c.cell.id << "," << CsvField(c.cell.scenario_name);
     for (const auto& value : c.cell.sweep_values) out << "," << CsvField(value.second);
@@ -60,8 +61,9 @@ std::string Csv(const StudyStatistics& statistics) {
       out << "," << Number(s->median, 4) << "," << Number(s->mean, 4) << ","
           << Number(s->p90, 4);
     }
-    out << "," << Number(c.failure_t_s.median, 2) << "," << (c.meets_criteria ? "yes" : "no")
-        << "\n";
+    out << "," << Number(c.failure_t_s.median, 2) << "," << Number(c.map_accuracy_p90_m.median, 4)
+        << "," << Number(c.map_completeness_p90_m.median, 4) << ","
+        << (c.meets_criteria ? "yes" : "no") << "\n";
   }
   return out.str();
 }
@@ -132,7 +134,8 @@ StudyStatistics AggregateStudy(const std::string& out_dir) {
   const StudyManifest& m = statistics.manifest;
   statistics.cells.resize(m.cells.size());
   std::vector<std::vector<double>> ate(m.cells.size()), drift(m.cells.size()),
-      tracking(m.cells.size()), failure_t(m.cells.size());
+      tracking(m.cells.size()), failure_t(m.cells.size()), map_accuracy(m.cells.size()),
+      map_completeness(m.cells.size());
   for (std::size_t i = 0; i < m.cells.size(); ++i) statistics.cells[i].cell = m.cells[i];
   for (const PlannedRun& run : m.runs) {
     CellStatistics& c = statistics.cells[run.cell];
@@ -152,6 +155,10 @@ StudyStatistics AggregateStudy(const std::string& out_dir) {
       if (std::isfinite(r.ate_rmse_m)) ate[run.cell].push_back(r.ate_rmse_m);
       if (std::isfinite(r.final_drift_percent)) drift[run.cell].push_back(r.final_drift_percent);
       if (std::isfinite(r.tracking_rms_m)) tracking[run.cell].push_back(r.tracking_rms_m);
+      if (std::isfinite(r.map_accuracy_p90_m)) map_accuracy[run.cell].push_back(r.map_accuracy_p90_m);
+      if (std::isfinite(r.map_completeness_p90_m)) {
+        map_completeness[run.cell].push_back(r.map_completeness_p90_m);
+      }
     } else if (result->outcome == RunOutcome::kDiverged || result->outcome == RunOutcome::kLost) {
       failure_t[run.cell].push_back(result->end_t_s);
     }
@@ -164,6 +171,8 @@ StudyStatistics AggregateStudy(const std::string& out_dir) {
     c.drift_percent = Summarise(drift[i]);
     c.tracking_m = Summarise(tracking[i]);
     c.failure_t_s = Summarise(failure_t[i]);
+    c.map_accuracy_p90_m = Summarise(map_accuracy[i]);
+    c.map_completeness_p90_m = Summarise(map_completeness[i]);
     c.meets_criteria = c.success_rate >= m.success_rate_min;
   }
   return statistics;
@@ -173,7 +182,8 @@ std::string StudyMarkdown(const StudyStatistics& statistics) {
   std::ostringstream out;
   out << "| cell | n | success rate [95 % Wilson] | pass / missed / diverged / lost / crashed / "
          "timeout / error | ATE median / p90 [m] | drift median [%] | tracking median [m] |"
-         " criteria |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+         " map accuracy p90, median [m] | criteria |\n"
+         "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const CellStatistics& c : statistics.cells) {
     out << "| " << c.cell.label << " | " << c.n << " | " << Number(c.success_rate, 2) << " ["
         << Number(c.interval.low, 2) << ", " << Number(c.interval.high, 2) << "] | ";
@@ -182,6 +192,7 @@ std::string StudyMarkdown(const StudyStatistics& statistics) {
     }
     out << " | " << Number(c.ate_m.median, 3) << " / " << Number(c.ate_m.p90, 3) << " | "
         << Number(c.drift_percent.median, 2) << " | " << Number(c.tracking_m.median, 3) << " | "
+        << Number(c.map_accuracy_p90_m.median, 3) << " | "
         << (c.meets_criteria ? "met" : "MISSED") << " |\n";
   }
   return out.str();

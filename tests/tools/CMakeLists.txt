@@ -26,7 +26,9 @@ dve_test(estimator_flight_regression_test estimator_flight_regression_test.cc
 target_compile_definitions(estimator_flight_regression_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(estimator_flight_regression_test dve)
 dve_test(dark_flight_comparison_test dark_flight_comparison_test.cc
-         LIBS dve_run dve_scenario LABELS scenario)
+         LIBS nlohmann_json::nlohmann_json LABELS scenario)
+target_compile_definitions(dark_flight_comparison_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(dark_flight_comparison_test dve)
 dve_test(study_command_test study_command_test.cc LIBS dve_test_utilities LABELS scenario)
 target_compile_definitions(study_command_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(study_command_test dve)

@@ -10,3 +10,7 @@ dve_fuzz_target(scenario_yaml_fuzz scenario_yaml_fuzz.cc LIBS dve_scenario
                 SEEDS scenarios/rectangle_flight_lowlight.yaml scenarios/rectangle_flight_dark.yaml
                       scenarios/dark_room_handheld.yaml scenarios/dark_room_handheld_path.yaml
                       scenarios/rectangle_flight_truth.yaml)
+dve_test(assumed_sensors_test assumed_sensors_test.cc LIBS dve_scenario LABELS unit)
+dve_fuzz_target(study_yaml_fuzz study_yaml_fuzz.cc LIBS dve_scenario
+                SEEDS scenarios/studies/seed_robustness.yaml scenarios/studies/darkness_sweep.yaml
+                      tests/data/studies/six_runs.yaml)
