@@ -8,12 +8,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <thread>
 
 #include "tests/test_utilities/run_dve.h"
+#include "tests/test_utilities/study_results.h"
 
 namespace dve {
 namespace {
@@ -21,26 +19,10 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::RunDve;
+using testing::StudyResults;
+using testing::ReadBytes;
 
 constexpr const char* kStudy = "tests/data/studies/six_runs.yaml";
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
-
-std::map<std::string, std::string> Results(const std::string& dir) {
-  std::map<std::string, std::string> results;
-  if (!fs::exists(dir + "/runs")) return results;
-  for (const auto& entry : fs::recursive_directory_iterator(dir + "/runs")) {
-    if (entry.path().filename() == "result.json") {
-      results[fs::relative(entry.path(), dir).string()] = ReadText(entry.path());
-    }
-  }
-  return results;
-}
 
 class SlurmStudyTest : public ::testing::Test {
  protected:
@@ -78,12 +60,12 @@ TEST_F(SlurmStudyTest, AnArrayJobGivesTheResultsOfALocalAndOfAShardedStudy) {
     std::this_thread::sleep_for(std::chrono::seconds(1));
   }
   ASSERT_TRUE(fs::exists(slurm + "/study.csv")) << "the report job did not run";
-  const auto slurm_results = Results(slurm);
+  const auto slurm_results = StudyResults(slurm);
   EXPECT_EQ(slurm_results.size(), 6u);
-  EXPECT_EQ(slurm_results, Results(local));
-  EXPECT_EQ(slurm_results, Results(sharded));
-  EXPECT_EQ(ReadText(slurm + "/study.csv"), ReadText(local + "/study.csv"));
-  EXPECT_THAT(ReadText(slurm + "/slurm/array.sbatch"), HasSubstr("#SBATCH --array=0-5%2"));
+  EXPECT_EQ(slurm_results, StudyResults(local));
+  EXPECT_EQ(slurm_results, StudyResults(sharded));
+  EXPECT_EQ(ReadBytes(slurm + "/study.csv"), ReadBytes(local + "/study.csv"));
+  EXPECT_THAT(ReadBytes(slurm + "/slurm/array.sbatch"), HasSubstr("#SBATCH --array=0-5%2"));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "tests/test_utilities/run_dve.h"
+#include "tests/test_utilities/study_results.h"
 
 namespace dve {
 namespace {
@@ -20,15 +21,10 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::RunDve;
+using testing::StudyResults;
+using testing::ReadBytes;
 
 constexpr const char* kStudy = "tests/data/studies/six_runs.yaml";
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
 
 std::string Fresh(const std::string& name) {
   const std::string dir = ::testing::TempDir() + name;
@@ -36,17 +32,6 @@ std::string Fresh(const std::string& name) {
   return dir;
 }
 
-// result.json of every run, by its folder relative to the study folder.
-std::map<std::string, std::string> Results(const std::string& dir) {
-  std::map<std::string, std::string> results;
-  if (!fs::exists(dir + "/runs")) return results;
-  for (const auto& entry : fs::recursive_directory_iterator(dir + "/runs")) {
-    if (entry.path().filename() == "result.json") {
-      results[fs::relative(entry.path(), dir).string()] = ReadText(entry.path());
-    }
-  }
-  return results;
-}
 
 TEST(StudyCommandTest, LocalRunsAndTheUnionOfShardsGiveTheSameResults) {
   const std::string local = Fresh("study_local"), sharded = Fresh("study_sharded");
@@ -63,11 +48,11 @@ TEST(StudyCommandTest, LocalRunsAndTheUnionOfShardsGiveTheSameResults) {
   EXPECT_THAT(first.output, HasSubstr("shard 1/2 of them: 3"));
   const auto second = RunDve(std::string("study ") + kStudy + " --shard 2/2 --out " + sharded);
   ASSERT_EQ(second.exit_code, 0) << second.output;
-  const auto local_results = Results(local);
+  const auto local_results = StudyResults(local);
   EXPECT_EQ(local_results.size(), 6u);
-  EXPECT_EQ(local_results, Results(sharded));  // byte for byte
+  EXPECT_EQ(local_results, StudyResults(sharded));  // byte for byte
   EXPECT_EQ(RunDve("study report " + sharded).exit_code, 0);
-  EXPECT_EQ(ReadText(local + "/study.csv"), ReadText(sharded + "/study.csv"));
+  EXPECT_EQ(ReadBytes(local + "/study.csv"), ReadBytes(sharded + "/study.csv"));
 
   // Run again: nothing to do.
   const auto again = RunDve(std::string("study ") + kStudy + " --out " + local);
@@ -78,7 +63,7 @@ TEST(StudyCommandTest, LocalRunsAndTheUnionOfShardsGiveTheSameResults) {
 TEST(StudyCommandTest, RefusesToMixResultsOfAChangedStudyFile) {
   const std::string dir = Fresh("study_changed");
   const std::string changed = ::testing::TempDir() + "six_runs_changed.yaml";
-  std::ofstream(changed) << ReadText(kStudy) << "description: changed after the first runs\n";
+  std::ofstream(changed) << ReadBytes(kStudy) << "description: changed after the first runs\n";
   ASSERT_EQ(RunDve(std::string("study ") + kStudy + " --shard 1/6 --out " + dir).exit_code, 0);
   const auto mixed = RunDve("study " + changed + " --out " + dir);
   EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
@@ -105,21 +90,21 @@ TEST(StudyCommandTest, AStudyKilledMidwayCompletesWhenRunAgain) {
   ::setpgid(pid, pid);
   // Kill it once two runs have finished, in the middle of the third.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-  while (Results(dir).size() < 2 && std::chrono::steady_clock::now() < deadline) {
+  while (StudyResults(dir).size() < 2 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ::kill(-pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
-  const std::size_t finished_before = Results(dir).size();
+  const std::size_t finished_before = StudyResults(dir).size();
   ASSERT_GE(finished_before, 2u);
   ASSERT_LT(finished_before, 6u) << "the study ended before it could be killed";
 
   const auto resumed = RunDve(std::string("study ") + kStudy + " --jobs 2 --out " + dir);
   EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_THAT(resumed.output, HasSubstr(std::to_string(finished_before) + " were already done"));
-  const auto results = Results(dir);
+  const auto results = StudyResults(dir);
   EXPECT_EQ(results.size(), 6u);
   for (const auto& [path, text] : results) {
     EXPECT_THAT(text, HasSubstr("\"schema\": \"dve.run_result\"")) << path;
@@ -128,7 +113,7 @@ TEST(StudyCommandTest, AStudyKilledMidwayCompletesWhenRunAgain) {
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
   }
-  EXPECT_THAT(ReadText(dir + "/study.csv"), HasSubstr("cell_000,rectangle_flight_lowlight,0.2,3,3,"));
+  EXPECT_THAT(ReadBytes(dir + "/study.csv"), HasSubstr("cell_000,rectangle_flight_lowlight,0.2,3,3,"));
 }
 
 TEST(StudyCommandTest, ARunPastItsTimeoutIsKilledAndCounted) {
@@ -141,13 +126,13 @@ TEST(StudyCommandTest, ARunPastItsTimeoutIsKilledAndCounted) {
   const auto result = RunDve("study " + study + " --jobs 2 --out " + dir);
   EXPECT_EQ(result.exit_code, 0) << result.output;  // no success_rate_min: nothing to miss
   EXPECT_THAT(result.output, HasSubstr("ran 2 runs (2 ended as timeout or error)"));
-  const auto results = Results(dir);
+  const auto results = StudyResults(dir);
   ASSERT_EQ(results.size(), 2u);
   for (const auto& [path, text] : results) {
     EXPECT_THAT(text, HasSubstr("\"outcome\": \"timeout\"")) << path;
     EXPECT_THAT(text, HasSubstr("killed after run_timeout_s")) << path;
   }
-  EXPECT_THAT(ReadText(dir + "/study.csv"), HasSubstr(",0.0000,0.0000,0.0000,0.0000,1.0000,0.0000,"));
+  EXPECT_THAT(ReadBytes(dir + "/study.csv"), HasSubstr(",0.0000,0.0000,0.0000,0.0000,1.0000,0.0000,"));
 }
 
 TEST(StudyCommandTest, ABadStudyFileIsRefusedBeforeAnythingRuns) {
