@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "sim/loop/pass_criteria.h"
+#include "sim/loop/wall_time.h"
 #include "sim/mapping/run_maps.h"
 #include "sim/output/atomic_file.h"
 #include "sim/run/run_output.h"
@@ -19,10 +20,6 @@ namespace dve {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The outcome: an early stop names itself; a run that reached its duration passes or not.
 RunOutcome OutcomeOf(const LoopSummary& s, const std::vector<CriterionResult>& criteria) {
@@ -66,7 +63,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     });
   }
 
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = WallClock::now();
   const TimeNs end_ns = SecondsToNs(scenario.duration_s);
   TimeNs next_progress_ns = kNsPerSecond;
   while (loop->now_ns() < end_ns && !loop->stopped()) {
@@ -106,10 +103,10 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   std::optional<mapping::ScoredMaps> scored_maps;
   if (maps && score) {
     d.map_fuse_s = maps->insert_wall_s();
-    auto map_start = std::chrono::steady_clock::now();
+    auto map_start = WallClock::now();
     scored_maps = maps->Score();
     d.map_score_s = SecondsSince(map_start);
-    map_start = std::chrono::steady_clock::now();
+    map_start = WallClock::now();
     maps->Write(*scored_maps, options.out_dir);
     d.map_write_s = SecondsSince(map_start);
     d.has_map = true;

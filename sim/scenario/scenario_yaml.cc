@@ -35,9 +35,10 @@ std::vector<std::string> SplitPath(const std::string& path) {
   }
 }
 
-// Sets `o` in the document `root`, after checking its path against every key a scenario has
-// (the resolved defaults), so a misspelt override is named as such.
-void ApplyOverride(YAML::Node root, const ScenarioOverride& o, const std::string& file_label) {
+// Sets `o` in the document `root`, after checking its path against `keys`, every key a scenario
+// has (the resolved defaults), so a misspelt override is named as such.
+void ApplyOverride(YAML::Node root, const ScenarioOverride& o, const YAML::Node& keys,
+                   const std::string& file_label) {
   const auto fail = [&](const std::string& problem) {
     throw ScenarioError({file_label + ": override " + Describe(o) + ": " + problem});
   };
@@ -47,7 +48,7 @@ void ApplyOverride(YAML::Node root, const ScenarioOverride& o, const std::string
   } catch (const YAML::ParserException& e) {
     fail("malformed YAML value: " + e.msg);
   }
-  YAML::Node known = YAML::Load(ScenarioToYaml(Scenario{}));
+  YAML::Node known = keys;
   const std::vector<std::string> parts = SplitPath(o.key_path);
   std::string walked;
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -84,7 +85,10 @@ ParsedScenario Parse(const std::string& text, const std::string& file_label,
     throw ScenarioError({file_label + ":1: the scenario must be a YAML mapping of keys, got " +
                          yaml::KindOf(root)});
   }
-  for (const ScenarioOverride& o : overrides) ApplyOverride(root, o, file_label);
+  if (!overrides.empty()) {
+    const YAML::Node keys = YAML::Load(ScenarioToYaml(Scenario{}));
+    for (const ScenarioOverride& o : overrides) ApplyOverride(root, o, keys, file_label);
+  }
   yaml::ReadContext context{file_label, {}, {}};
   ParsedScenario parsed;
   yaml::ReadArchive::ReadStruct(root, "", context, parsed.scenario);

@@ -18,13 +18,12 @@ std::string ReadBytes(const std::string& path) {
   return bytes.str();
 }
 
-// The last component of a dotted key: what a table column is called.
+}  // namespace
+
 std::string ShortKey(const std::string& key_path) {
   const std::size_t dot = key_path.find_last_of('.');
   return dot == std::string::npos ? key_path : key_path.substr(dot + 1);
 }
-
-}  // namespace
 
 std::uint64_t Fnv1a64(const std::string& bytes) {
   std::uint64_t hash = 14695981039346656037ull;

@@ -47,6 +47,10 @@ StudyPlan PlanStudy(const std::string& study_file);
 /// The runs of shard `index` of `count` (1-based): every run whose index % count == index - 1.
 std::vector<PlannedRun> ShardOf(const StudyPlan& plan, int index, int count);
 
+/// The last component of a dotted key path (world.lighting.light_scale -> light_scale): what
+/// labels and table columns call it.
+std::string ShortKey(const std::string& key_path);
+
 /// FNV-1a, 64 bits, of a byte string: a fingerprint of study files and builds, not a guard
 /// against tampering.
 std::uint64_t Fnv1a64(const std::string& bytes);

@@ -26,11 +26,6 @@ std::string CsvField(const std::string& text) {
   return quoted + "\"";
 }
 
-std::string ShortKey(const std::string& key_path) {
-  const std::size_t dot = key_path.find_last_of('.');
-  return dot == std::string::npos ? key_path : key_path.substr(dot + 1);
-}
-
 bool RanToTheEnd(RunOutcome o) {
   return o == RunOutcome::kPass || o == RunOutcome::kCriteriaMissed;
 }
@@ -170,6 +165,9 @@ StudyStatistics AggregateStudy(const std::string& out_dir) {
     c.ate_m = Summarise(ate[i]);
     c.drift_percent = Summarise(drift[i]);
     c.tracking_m = Summarise(tracking[i]);
+    c.ate_values_m = std::move(ate[i]);
+    c.drift_values_percent = std::move(drift[i]);
+    c.tracking_values_m = std::move(tracking[i]);
     c.failure_t_s = Summarise(failure_t[i]);
     c.map_accuracy_p90_m = Summarise(map_accuracy[i]);
     c.map_completeness_p90_m = Summarise(map_completeness[i]);
@@ -210,17 +208,12 @@ void WriteStudyReport(const StudyStatistics& statistics, const std::string& out_
   md << "\n\n" << StudyMarkdown(statistics);
   WriteFileAtomically(out_dir + "/study.md", md.str());
 
+  // The samples AggregateStudy kept, by cell index.
   std::map<int, std::vector<double>> ate, drift, tracking;
-  for (const PlannedRun& run : m.runs) {
-    const std::optional<RunResult> r = FinishedResult(out_dir, m, run);
-    if (!r || !RanToTheEnd(r->outcome)) continue;
-    if (std::isfinite(r->metrics.ate_rmse_m)) ate[run.cell].push_back(r->metrics.ate_rmse_m);
-    if (std::isfinite(r->metrics.final_drift_percent)) {
-      drift[run.cell].push_back(r->metrics.final_drift_percent);
-    }
-    if (std::isfinite(r->metrics.tracking_rms_m)) {
-      tracking[run.cell].push_back(r->metrics.tracking_rms_m);
-    }
+  for (const CellStatistics& c : statistics.cells) {
+    if (!c.ate_values_m.empty()) ate[c.cell.index] = c.ate_values_m;
+    if (!c.drift_values_percent.empty()) drift[c.cell.index] = c.drift_values_percent;
+    if (!c.tracking_values_m.empty()) tracking[c.cell.index] = c.tracking_values_m;
   }
   std::vector<eval::PlotPanel> panels = {
       BoxPanel(statistics, ate, "ATE RMSE (posyaw) of the runs that reached their end", "ATE [m]"),

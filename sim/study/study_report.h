@@ -22,6 +22,8 @@ struct CellStatistics {
   /// Over the runs that reached their duration (pass or criteria_missed): diverged, lost and
   /// crashed runs stopped early, and their scores up to the stop would mix two questions.
   SampleSummary ate_m, drift_percent, tracking_m;
+  /// The values summarised above, in plan order (for the box plots).
+  std::vector<double> ate_values_m, drift_values_percent, tracking_values_m;
   /// Per-run 90th percentiles of the map's accuracy and completeness (runs that built maps).
   SampleSummary map_accuracy_p90_m, map_completeness_p90_m;
   /// When the runs that diverged or were lost stopped [s].
