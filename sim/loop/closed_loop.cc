@@ -249,7 +249,9 @@ void ClosedLoop::SenseAndEstimate() {
   }
   if (camera_schedule_.FiresAt(t)) {
     double render_s = 0.0, models_s = 0.0, front_end_s = 0.0, filter_s = 0.0;
-    const RgbdFrame frame = sensors_->CaptureRgbd(&render_s, &models_s);
+    const std::optional<RgbdFrame> captured = sensors_->CaptureRgbd(&render_s, &models_s);
+    if (!captured) return;  // dropped (sensors.camera_timing.drop_probability)
+    const RgbdFrame& frame = *captured;
     FrameRecord record;
     record.update = estimate_feedback_->AddRgbd(frame, &front_end_s, &filter_s);
     record.mean_grey = sensors_->last_mean_grey();

@@ -12,8 +12,11 @@ OnboardSensors::OnboardSensors(const Scenario& scenario, Plant& plant)
       depth_model_(scenario.sensors.depth, IntrinsicsFor(scenario.render),
                    RandomStream(scenario.seed, "depth_unit")),
       imu_(scenario.sensors.imu, scenario.rates.imu_hz, RandomStream(scenario.seed, "imu")),
+      timing_(scenario.sensors.camera_timing),
+      exposure_s_(scenario.sensors.camera.exposure_s),
       camera_stream_(scenario.seed, "camera"),
-      depth_stream_(scenario.seed, "depth") {}
+      depth_stream_(scenario.seed, "depth"),
+      timing_stream_(scenario.seed, "camera_timing") {}
 
 ImuReading OnboardSensors::SampleImu() {
   const TruthState& truth = plant_.Truth();
@@ -25,14 +28,28 @@ ImuReading OnboardSensors::SampleImu() {
   return imu_.Sample(site);
 }
 
-RgbdFrame OnboardSensors::CaptureRgbd(double* render_s, double* models_s) {
+std::optional<RgbdFrame> OnboardSensors::CaptureRgbd(double* render_s, double* models_s) {
+  // Two draws a frame, whatever the settings, so that one setting does not shift the other.
+  const bool dropped = timing_stream_.Uniform01() < timing_.drop_probability;
+  const double delay_s = timing_.time_offset_s + timing_.timestamp_jitter_s * timing_stream_.Uniform01();
+  if (dropped) return std::nullopt;
   auto start = WallClock::now();
   const RgbdFrame rendered = onboard_camera_.Render();
   if (render_s) *render_s = SecondsSince(start);
   start = WallClock::now();
-  camera_.Apply(rendered.color, camera_stream_, camera_image_);
+  const cv::Mat* exposed = &rendered.color;
+  if (timing_.motion_blur || timing_.row_readout_s > 0.0) {
+    const TruthState& truth = plant_.Truth();
+    const ShutterTiming shutter{timing_.motion_blur ? exposure_s_ : 0.0, timing_.row_readout_s};
+    IntegrateExposure(rendered.color, rendered.depth, rendered.intrinsics,
+                      CameraTwistOnBody(truth.p_WB, truth.q_WB, truth.v_WB_W, truth.w_WB_B,
+                                        onboard_camera_.X_WC()),
+                      shutter, exposed_);
+    exposed = &exposed_;
+  }
+  camera_.Apply(*exposed, camera_stream_, camera_image_);
   RgbdFrame frame;
-  frame.t = rendered.t;
+  frame.t = rendered.t + SecondsToNs(delay_s);
   frame.intrinsics = rendered.intrinsics;
   frame.color = camera_image_.bgr;
   depth_model_.Apply(rendered.depth, rendered.intrinsics, depth_stream_, frame.depth, nullptr);

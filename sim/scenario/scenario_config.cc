@@ -22,12 +22,35 @@ void ImuConfig::Validate() const {
   RequireAtLeast("gyro_bias_random_walk", gyro_bias_random_walk, 0.0);
   RequireAtLeast("accel_noise_density", accel_noise_density, 0.0);
   RequireAtLeast("accel_bias_random_walk", accel_bias_random_walk, 0.0);
+  RequireAtLeast("gyro_bias_instability", gyro_bias_instability, 0.0);
+  RequireAtLeast("accel_bias_instability", accel_bias_instability, 0.0);
+  const auto require_above_floor = [](const std::string& key, double instability, double n,
+                                      double k) {
+    // The white noise and random walk alone reach this minimum (BiasInstability).
+    const double floor = std::sqrt(2.0 * n * k / std::sqrt(3.0));
+    if (instability > 0.0 && !(instability > floor)) {
+      throw ConfigError(key, "must exceed the Allan minimum that the noise density and bias "
+                             "random walk already give, " + FormatValue(floor) + ", got " +
+                             FormatValue(instability));
+    }
+  };
+  require_above_floor("gyro_bias_instability", gyro_bias_instability, gyro_noise_density,
+                      gyro_bias_random_walk);
+  require_above_floor("accel_bias_instability", accel_bias_instability, accel_noise_density,
+                      accel_bias_random_walk);
   RequireAtLeast("gyro_turn_on_bias_sigma", gyro_turn_on_bias_sigma, 0.0);
   RequireAtLeast("accel_turn_on_bias_sigma", accel_turn_on_bias_sigma, 0.0);
   RequireInRange("gyro_scale_factor_sigma", gyro_scale_factor_sigma, 0.0, 0.1);
   RequireInRange("accel_scale_factor_sigma", accel_scale_factor_sigma, 0.0, 0.1);
   RequireInRange("gyro_misalignment_sigma", gyro_misalignment_sigma, 0.0, 0.1);
   RequireInRange("accel_misalignment_sigma", accel_misalignment_sigma, 0.0, 0.1);
+}
+
+void CameraTimingConfig::Validate() const {
+  RequireInRange("row_readout_s", row_readout_s, 0.0, 1e-3);
+  RequireInRange("time_offset_s", time_offset_s, 0.0, 1.0);
+  RequireInRange("timestamp_jitter_s", timestamp_jitter_s, 0.0, 1.0);
+  RequireInRange("drop_probability", drop_probability, 0.0, 1.0);
 }
 
 void RatesConfig::Validate() const {
@@ -49,6 +72,7 @@ void RatesConfig::Validate() const {
 void SensorsConfig::Validate() const {
   ValidateNested("imu", imu);
   ValidateNested("camera", camera);
+  ValidateNested("camera_timing", camera_timing);
   ValidateNested("depth", depth);
 }
 
@@ -71,6 +95,12 @@ void Scenario::Validate() const {
   ValidateNested("outcome", outcome);
   ValidateNested("estimator", estimator);
   ValidateNested("mapping", mapping);
+  // Stamps must stay in time order for the estimator: the varying delay is under a period.
+  if (sensors.camera_timing.timestamp_jitter_s >= 1.0 / rates.camera_hz) {
+    throw ConfigError("sensors.camera_timing.timestamp_jitter_s",
+                      "must be below the camera period 1/" + FormatValue(rates.camera_hz) +
+                          " s, got " + FormatValue(sensors.camera_timing.timestamp_jitter_s));
+  }
   if (pass_criteria.map_accuracy_p90_max_m > 0.0 && !mapping.enabled) {
     throw ConfigError("pass_criteria.map_accuracy_p90_max_m",
                       "needs mapping.enabled: true (the run builds no map to score)");

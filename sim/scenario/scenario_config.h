@@ -7,6 +7,7 @@
 #include "sim/scenario/control_config.h"
 #include "estimator/estimator_config.h"
 #include "sim/scenario/camera_noise_config.h"
+#include "sim/scenario/camera_timing_config.h"
 #include "sim/scenario/depth_noise_config.h"
 #include "sim/scenario/imu_config.h"
 #include "sim/scenario/outcome_config.h"
@@ -23,12 +24,14 @@ namespace dve {
 struct SensorsConfig {
   ImuConfig imu;
   CameraNoiseConfig camera;  ///< low-light model of the colour camera
+  CameraTimingConfig camera_timing;  ///< exposure in time (blur, rolling shutter), stamps, drops
   DepthNoiseConfig depth;    ///< D435 depth model
 
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("imu", imu);
     a.Field("camera", camera);
+    a.Field("camera_timing", camera_timing);
     a.Field("depth", depth);
   }
   void Validate() const;

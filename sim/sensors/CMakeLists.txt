@@ -3,9 +3,11 @@
 # its named random stream).
 add_library(dve_sensors
   allan_deviation.cc
+  bias_instability.cc
   d435_depth.cc
   imu_model.cc
   low_light_camera.cc
+  motion_blur.cc
   ziggurat_normal.cc)
 target_include_directories(dve_sensors PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_sensors PUBLIC dve_core dve_random dve_scenario_config Eigen3::Eigen

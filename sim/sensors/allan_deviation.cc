@@ -85,10 +85,17 @@ double ReadAllanLine(const std::vector<AllanPoint>& curve, double tau_lo, double
 
 std::vector<AllanPoint> RemoveWhiteNoise(const std::vector<AllanPoint>& curve,
                                          double white_density) {
+  return RemoveVariance(curve, [white_density](double tau_s) {
+    return white_density * white_density / tau_s;
+  });
+}
+
+std::vector<AllanPoint> RemoveVariance(const std::vector<AllanPoint>& curve,
+                                       const std::function<double(double tau_s)>& variance) {
   std::vector<AllanPoint> rest;
   for (const AllanPoint& p : curve) {
-    const double variance = p.adev * p.adev - white_density * white_density / p.tau_s;
-    if (variance > 0.0) rest.push_back({p.tau_s, std::sqrt(variance)});
+    const double left = p.adev * p.adev - variance(p.tau_s);
+    if (left > 0.0) rest.push_back({p.tau_s, std::sqrt(left)});
   }
   return rest;
 }

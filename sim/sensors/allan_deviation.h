@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <vector>
 
 /// Allan deviation of a uniformly sampled rate signal, for checking IMU noise against its
@@ -35,6 +36,12 @@ double ReadAllanLine(const std::vector<AllanPoint>& curve, double tau_lo, double
 /// nothing is left are dropped), so that the random-walk line can be read nearer the crossover.
 std::vector<AllanPoint> RemoveWhiteNoise(const std::vector<AllanPoint>& curve,
                                          double white_density);
+
+/// The curve with a modelled part of the Allan variance, variance(tau), taken out (points where
+/// nothing is left are dropped): with white noise and bias instability removed, the random
+/// walk's line shows.
+std::vector<AllanPoint> RemoveVariance(const std::vector<AllanPoint>& curve,
+                                       const std::function<double(double tau_s)>& variance);
 
 /// Root-mean-square of curves taken at the same cluster times (for example the three axes of
 /// one sensor): the Allan variances average.

@@ -34,10 +34,15 @@ ImuSiteTruth ImuSiteFromBody(const BodyTruth& body, const Eigen::Vector3d& p_BI,
 }
 
 ImuModel::ImuModel(const ImuConfig& config, double rate_hz, RandomStream stream)
-    : config_(config), dt_s_(0.0), stream_(std::move(stream)) {
-  config_.Validate();
-  RequirePositive("rate_hz", rate_hz);
-  dt_s_ = 1.0 / rate_hz;
+    : config_((config.Validate(), config)),
+      dt_s_((RequirePositive("rate_hz", rate_hz), 1.0 / rate_hz)),
+      stream_(std::move(stream)),
+      gyro_flicker_(config_.gyro_bias_instability, config_.gyro_noise_density,
+                    config_.gyro_bias_random_walk, dt_s_,
+                    RandomStream(stream_.seed(), "gyro_bias_instability")),
+      accel_flicker_(config_.accel_bias_instability, config_.accel_noise_density,
+                     config_.accel_bias_random_walk, dt_s_,
+                     RandomStream(stream_.seed(), "accel_bias_instability")) {
   gyro_bias_ = config_.gyro_turn_on_bias_sigma * NormalVector();
   accel_bias_ = config_.accel_turn_on_bias_sigma * NormalVector();
   gyro_matrix_ = DrawErrorMatrix(config_.gyro_scale_factor_sigma,
@@ -66,13 +71,13 @@ ImuReading ImuModel::Sample(const ImuSiteTruth& truth) {
   const Eigen::Vector3d accel_white = NormalVector();
 
   ImuReading reading;
+  reading.gyro_bias_I = gyro_bias_ + gyro_flicker_.Next();
+  reading.accel_bias_I = accel_bias_ + accel_flicker_.Next();
   reading.sample.t = truth.t;
-  reading.sample.w_WI_I = gyro_matrix_ * truth.w_WI_I + gyro_bias_ +
+  reading.sample.w_WI_I = gyro_matrix_ * truth.w_WI_I + reading.gyro_bias_I +
                           config_.gyro_noise_density / sqrt_dt * gyro_white;
-  reading.sample.f_I = accel_matrix_ * truth.SpecificForce_I() + accel_bias_ +
+  reading.sample.f_I = accel_matrix_ * truth.SpecificForce_I() + reading.accel_bias_I +
                        config_.accel_noise_density / sqrt_dt * accel_white;
-  reading.gyro_bias_I = gyro_bias_;
-  reading.accel_bias_I = accel_bias_;
   return reading;
 }
 

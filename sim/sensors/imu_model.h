@@ -7,6 +7,7 @@
 #include "estimator/core/time.h"
 #include "sim/random/random_stream.h"
 #include "sim/scenario/imu_config.h"
+#include "sim/sensors/bias_instability.h"
 
 /// Strapdown IMU model (Kalibr continuous-time noise model) and the rigid-body kinematics that
 /// carry the body's truth to the IMU site.
@@ -51,12 +52,15 @@ struct ImuReading {
 };
 
 /// The IMU of one run. Per axis, at sample k with dt = 1 / rate_hz:
-///   gyro  = M_g w + b_g[k] + sigma_g / sqrt(dt) n,   b_g[k] = b_g[k-1] + sigma_bg sqrt(dt) n'
-///   accel = M_a f + b_a[k] + sigma_a / sqrt(dt) n,   b_a[k] = b_a[k-1] + sigma_ba sqrt(dt) n'
-/// with M = I + diag(scale errors) + off-diagonal misalignment, b[0] the turn-on bias. The
-/// turn-on errors are drawn at construction (always, so enabling one does not shift the noise
-/// that follows); each sample then draws 6 bias increments and 6 white-noise values. The output
-/// sequence is a pure function of (truth sequence, config, rate, stream).
+///   gyro  = M_g w + b_g[k] + c_g[k] + sigma_g / sqrt(dt) n,   b_g[k] = b_g[k-1] + sigma_bg sqrt(dt) n'
+///   accel = M_a f + b_a[k] + c_a[k] + sigma_a / sqrt(dt) n,   b_a[k] = b_a[k-1] + sigma_ba sqrt(dt) n'
+/// with M = I + diag(scale errors) + off-diagonal misalignment, b[0] the turn-on bias and c the
+/// bias instability (flicker, BiasInstability). The turn-on errors are drawn at construction
+/// (always, so enabling one does not shift the noise that follows); each sample then draws 6
+/// bias increments and 6 white-noise values. The flicker draws from its own stream, derived
+/// from this one's seed ("bias_instability"), so turning it on or off leaves the rest of the
+/// noise as it was. The output sequence is a pure function of (truth sequence, config, rate,
+/// stream). The recorded biases include the flicker.
 class ImuModel {
  public:
   /// Throws ConfigError when `config` is invalid or rate_hz is not positive.
@@ -78,6 +82,8 @@ class ImuModel {
   Eigen::Matrix3d accel_matrix_;
   Eigen::Vector3d gyro_bias_;
   Eigen::Vector3d accel_bias_;
+  BiasInstability gyro_flicker_;
+  BiasInstability accel_flicker_;
   bool first_sample_ = true;
 };
 

@@ -13,6 +13,9 @@ namespace {
 constexpr double kPoissonSpan = 7.0;
 constexpr double kPoissonMargin = 12.0;
 constexpr double kGaussSpan = 7.0;
+// The largest keep fraction an alias entry holds (of 2^20): a coin of 20 bits is always below it
+// except at 2^20 - 1, so entries that keep themselves have themselves as alias.
+constexpr std::uint32_t kKeepAll = (1u << 20) - 1;
 
 double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
@@ -122,36 +125,31 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
     int last = static_cast<int>(pmf.size()) - 1;
     while (pmf[last] == 0.0) --last;
     Level& level = levels_[code];
-    level.probability_offset = static_cast<std::uint32_t>(probability_.size());
+    level.entry_offset = static_cast<std::uint32_t>(probability_.size());
     level.support = static_cast<std::uint32_t>(last - first + 1);
-    level.first_dn = static_cast<std::uint16_t>(first);
+    level.first_dn = static_cast<std::uint32_t>(first);
     probability_.insert(probability_.end(), pmf.begin() + first, pmf.begin() + last + 1);
 
-    // Vose's alias method over the support padded to a power of two n (padding has
-    // probability 0), so that the low bits of a random word pick an entry exactly.
-    int n = 1;
-    while (n < static_cast<int>(level.support)) n *= 2;
-    level.entry_offset = static_cast<std::uint32_t>(entries_.size());
-    level.index_mask = static_cast<std::uint32_t>(n - 1);
-    std::vector<double> scaled(n, 0.0);
+    // Vose's alias method over the support.
+    const int n = static_cast<int>(level.support);
+    std::vector<double> scaled(n);
     std::vector<int> small;
     std::vector<int> large;
     for (int i = 0; i < n; ++i) {
-      if (i < static_cast<int>(level.support)) scaled[i] = pmf[first + i] * n;
+      scaled[i] = pmf[first + i] * n;
       (scaled[i] < 1.0 ? small : large).push_back(i);
     }
     // Entries left on either list at the end hold probability 1 up to rounding: they keep
-    // themselves.
+    // themselves (alias = self, so the coin does not matter).
     std::vector<AliasEntry> entries(n);
-    for (int i = 0; i < n; ++i) {
-      entries[i].dn = entries[i].alias_dn = static_cast<std::uint16_t>(first + i);
-    }
+    for (int i = 0; i < n; ++i) entries[i] = (kKeepAll << 12) | static_cast<std::uint32_t>(i);
     while (!small.empty() && !large.empty()) {
       const int s = small.back();
       small.pop_back();
       const int l = large.back();
-      entries[s].keep = static_cast<std::uint32_t>(std::min(scaled[s] * 0x1.0p32, 4294967295.0));
-      entries[s].alias_dn = static_cast<std::uint16_t>(first + l);
+      const auto keep = static_cast<std::uint32_t>(
+          std::min(std::floor(scaled[s] * 0x1.0p20 + 0.5), double(kKeepAll)));
+      entries[s] = (keep << 12) | static_cast<std::uint32_t>(l);
       scaled[l] -= 1.0 - scaled[s];
       if (scaled[l] < 1.0) {
         large.pop_back();
@@ -173,9 +171,9 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
 
 double LowLightCamera::OutputProbability(int code, int dn) const {
   const Level& level = levels_.at(code);
-  const int i = dn - level.first_dn;
+  const int i = dn - static_cast<int>(level.first_dn);
   if (i < 0 || i >= static_cast<int>(level.support)) return 0.0;
-  return probability_[level.probability_offset + i];
+  return probability_[level.entry_offset + i];
 }
 
 CameraImage LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream) const {
@@ -199,15 +197,16 @@ void LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream,
   const Level* levels = levels_.data();
   const AliasEntry* entries = entries_.data();
   const std::uint8_t* output_lut = output_lut_.data();
-  // One value from 32 random bits: the low bits pick an entry of the level's power-of-two
-  // table, the remaining high bits are the coin (at least 20 of them, as the table has at most
-  // 4096 entries).
+  // One value from 32 random bits r: entry floor(r n / 2^32), coin the low 32 bits of r n.
   const auto draw = [&](std::uint8_t code, std::uint32_t bits) {
     const Level& level = levels[code];
-    const AliasEntry& entry = entries[level.entry_offset + (bits & level.index_mask)];
+    const std::uint64_t scaled = static_cast<std::uint64_t>(bits) * level.support;
+    const auto i = static_cast<std::uint32_t>(scaled >> 32);
+    const AliasEntry entry = entries[level.entry_offset + i];
     // Select without a branch: the coin is random, so a branch would often mispredict.
-    const std::uint32_t keep_mask = 0u - static_cast<std::uint32_t>((bits & ~level.index_mask) < entry.keep);
-    return static_cast<std::uint16_t>((entry.dn & keep_mask) | (entry.alias_dn & ~keep_mask));
+    const std::uint32_t keep_mask =
+        0u - static_cast<std::uint32_t>((static_cast<std::uint32_t>(scaled) >> 12) < (entry >> 12));
+    return static_cast<std::uint16_t>(level.first_dn + ((i & keep_mask) | (entry & 0xFFFu & ~keep_mask)));
   };
   for (int row = 0; row < rendered_bgr.rows; ++row) {
     const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);

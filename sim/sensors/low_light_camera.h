@@ -44,9 +44,11 @@ struct CameraImage {
 /// The camera model for one configuration. Construction tabulates, for each of the 256 possible
 /// values of an 8-bit render, the exact distribution of the ADC output (Poisson photo-electrons
 /// and dark current, Gaussian read noise, full-well clip, gain, offset, rounding and ADC clip)
-/// as an alias table; Apply then draws every value with 32 random bits (a table holds at most
-/// 4096 entries, 12 of the bits, so 20 are left for the coin). All three
-/// channels share the sensor constants. Apply is a pure function of (render, config, stream).
+/// as an alias table; Apply then draws every value from 32 random bits r: the entry is
+/// floor(r n / 2^32) of the table's n, the low 32 bits of r n are the coin (compared at 20
+/// bits). A table holds one 4-byte entry per DN of the distribution's support, so that the
+/// tables of a bright image stay in the core's cache. All three channels share the sensor
+/// constants. Apply is a pure function of (render, config, stream).
 class LowLightCamera {
  public:
   /// `light_level`: the scene light factor the render leaves out (OnboardCamera::light_level).
@@ -68,25 +70,20 @@ class LowLightCamera {
 
  private:
   struct Level {
-    std::uint32_t entry_offset = 0;        ///< first alias entry of this level
-    std::uint32_t index_mask = 0;          ///< alias table size - 1 (a power of two - 1)
-    std::uint32_t probability_offset = 0;  ///< first entry in probability_
-    std::uint32_t support = 0;             ///< number of DN values with non-zero probability
-    std::uint16_t first_dn = 0;            ///< smallest DN with non-zero probability
+    std::uint32_t entry_offset = 0;        ///< first alias entry of this level (= first in probability_)
+    std::uint32_t support = 0;             ///< DN values from first_dn on, the table's size
+    std::uint32_t first_dn = 0;            ///< smallest DN with non-zero probability
   };
-  /// Alias method: with the entry picked uniformly, output dn if the coin is below keep
-  /// (a fraction of 2^32), else alias_dn.
-  struct AliasEntry {
-    std::uint32_t keep = 0;
-    std::uint16_t dn = 0;
-    std::uint16_t alias_dn = 0;
-  };
+  /// Alias method: with entry i picked uniformly, output first_dn + i if the coin is below
+  /// keep, else first_dn + alias. Packed as keep (a fraction of 2^20) << 12 | alias: the
+  /// support of a 12-bit ADC has at most 4096 values.
+  using AliasEntry = std::uint32_t;
 
   CameraNoiseConfig config_;
   double light_level_ = 1.0;
   std::array<Level, 256> levels_{};
   std::vector<double> probability_;  ///< P(DN) over each level's support
-  std::vector<AliasEntry> entries_;
+  std::vector<AliasEntry> entries_;  ///< each level's table, in the same places
   std::vector<std::uint8_t> output_lut_;       ///< raw DN -> output code
 };
 

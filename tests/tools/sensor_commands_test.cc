@@ -8,6 +8,9 @@
 #include <sstream>
 #include <string>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include "tests/test_utilities/run_dve.h"
 
 namespace {
@@ -72,6 +75,21 @@ TEST(SensorCommandsTest, SensorsWritesEveryImage) {
   }
   EXPECT_THAT(r.output, HasSubstr("left band"));
   EXPECT_THAT(r.output, HasSubstr("shadow"));
+}
+
+TEST(SensorCommandsTest, SensorsExposesTheRenderWhileMoving) {
+  const std::string scenario = WriteTemporaryFile("dark_room_small_3.yaml", kDarkRoom);
+  const std::string out = ::testing::TempDir() + "sensors_moving";
+  const auto r = RunDve("sensors " + scenario + " --out " + out +
+                        " --illuminance-scales 1 --velocity 0,0.5,0 --yaw-rate 20");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("render_exposed.png"));
+  const cv::Mat render = cv::imread(out + "/render.png", cv::IMREAD_UNCHANGED);
+  const cv::Mat exposed = cv::imread(out + "/render_exposed.png", cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(render.empty());
+  ASSERT_EQ(exposed.size(), render.size());
+  EXPECT_GT(cv::norm(render, exposed, cv::NORM_L1), 0.0);  // smeared
+  EXPECT_EQ(RunDve("sensors " + scenario + " --out " + out + " --velocity 1,2").exit_code, 2);
 }
 
 TEST(SensorCommandsTest, BenchSensorsReportsTheMedians) {

@@ -10,6 +10,7 @@
 
 #include "sim/sensors/d435_depth.h"
 #include "sim/sensors/low_light_camera.h"
+#include "sim/sensors/motion_blur.h"
 #include "sim/scenario/scenario_config.h"
 #include "tools/dve/commands.h"
 #include "tools/dve/sensor_scene.h"
@@ -34,13 +35,13 @@ double MedianMs(std::vector<double> ms) {
 
 void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = BenchGroup(app).add_subcommand(
-      "sensors", "Low-light camera plus D435 depth model on one 640x480 dark-room frame, one core");
+      "sensors", "Exposure (motion blur, rolling shutter), low-light camera and D435 depth models on one 640x480 dark-room frame, one core");
   auto frames = std::make_shared<int>(50);
   auto target_ms = std::make_shared<double>(4.0);
   command->add_option("--frames", *frames, "Frames to time (the median is reported)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--target-ms", *target_ms,
-                      "Exit 1 when the median camera + depth time exceeds this [ms]");
+                      "Exit 1 when the median exposure + camera + depth time exceeds this [ms]");
   command->callback([frames, target_ms, &exit_code] {
     cv::setNumThreads(1);
     // The input: one render of the default scenario (the dark room from the start pose).
@@ -58,12 +59,19 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
     // The models as a run makes them, every effect at its default.
     const LowLightCamera camera(scenario.sensors.camera, light_level);
     const D435DepthModel depth(scenario.sensors.depth, k, RandomStream(1, "depth_unit"));
+    // The exposure as a run integrates it (sensors.camera_timing), for a camera in flight: the
+    // default flight's 0.5 m/s, here sideways (the largest image motion: 4.6 px at 2 m over
+    // the 30 ms exposure), while turning at 0.2 rad/s. At rest the smear is a copy.
+    const CameraTimingConfig& timing = scenario.sensors.camera_timing;
+    const ShutterTiming shutter{timing.motion_blur ? scenario.sensors.camera.exposure_s : 0.0,
+                                timing.row_readout_s};
+    const CameraTwist flying{Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d(0.0, 0.2, 0.0)};
     RandomStream camera_stream(1, "camera"), depth_stream(1, "depth"), baseline_stream(1, "base");
-    std::vector<double> camera_ms, depth_ms, total_ms, baseline_ms, wall_ms;
+    std::vector<double> exposure_ms, camera_ms, depth_ms, total_ms, baseline_ms, wall_ms;
     cv::Mat noise(truth.size(), CV_32FC1);
     // Output buffers kept across frames, as a loop keeps them.
     CameraImage image;
-    cv::Mat measured;
+    cv::Mat exposed, measured;
     using Clock = std::chrono::steady_clock;
     for (int i = 0; i < *frames; ++i) {
       // Baseline: OpenCV filling one depth frame with Gaussian noise (cv::randn).
@@ -73,25 +81,30 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
       baseline_ms.push_back(ThreadCpuMs() - t0);
       const auto wall0 = Clock::now();
       t0 = ThreadCpuMs();
-      camera.Apply(render, camera_stream, image);
+      IntegrateExposure(render, truth, k, flying, shutter, exposed);
       const double t1 = ThreadCpuMs();
-      depth.Apply(truth, k, depth_stream, measured, nullptr);
+      camera.Apply(exposed, camera_stream, image);
       const double t2 = ThreadCpuMs();
+      depth.Apply(truth, k, depth_stream, measured, nullptr);
+      const double t3 = ThreadCpuMs();
       wall_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - wall0).count());
-      camera_ms.push_back(t1 - t0);
-      depth_ms.push_back(t2 - t1);
-      total_ms.push_back(t2 - t0);
+      exposure_ms.push_back(t1 - t0);
+      camera_ms.push_back(t2 - t1);
+      depth_ms.push_back(t3 - t2);
+      total_ms.push_back(t3 - t0);
     }
     const double total = MedianMs(total_ms), baseline = MedianMs(baseline_ms);
     std::printf("sensors: %d frames of %dx%d (a render of the dark room), one thread, median CPU time\n",
                 *frames, render.cols, render.rows);
+    std::printf("  exposure       %7.3f ms  (motion blur and rolling shutter, 0.5 m/s and 0.2 rad/s)\n",
+                MedianMs(exposure_ms));
     std::printf("  camera model   %7.3f ms\n", MedianMs(camera_ms));
     std::printf("  depth model    %7.3f ms\n", MedianMs(depth_ms));
-    std::printf("  camera + depth %7.3f ms  (target <= %.3g ms: %s)\n", total, *target_ms,
+    std::printf("  exposure + camera + depth %.3f ms  (target <= %.3g ms: %s)\n", total, *target_ms,
                 total <= *target_ms ? "met" : "MISSED");
-    std::printf("  wall time of camera + depth %.3f ms (includes waiting for a core)\n",
+    std::printf("  wall time of exposure + camera + depth %.3f ms (includes waiting for a core)\n",
                 MedianMs(wall_ms));
-    std::printf("  baseline cv::randn on one 640x480 float frame %.3f ms; camera + depth = %.1fx\n",
+    std::printf("  baseline cv::randn on one 640x480 float frame %.3f ms; the three = %.1fx\n",
                 baseline, total / baseline);
     exit_code = total <= *target_ms ? kExitSuccess : kExitCriteriaFailed;
   });

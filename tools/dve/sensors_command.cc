@@ -17,6 +17,7 @@
 #include "sim/scenario/scenario_yaml.h"
 #include "sim/sensors/d435_depth.h"
 #include "sim/sensors/low_light_camera.h"
+#include "sim/sensors/motion_blur.h"
 #include "tools/dve/commands.h"
 #include "tools/dve/png_file.h"
 #include "tools/dve/sensor_scene.h"
@@ -62,12 +63,30 @@ cv::Mat FateMap(const cv::Mat& fate, const cv::Mat& depth) {
   return map;
 }
 
+/// The onboard camera's twist for the vehicle at its start pose moving with v_WB_W [m/s] and
+/// turning about the world's vertical at yaw_rate [rad/s].
+CameraTwist StartPoseTwist(SensorScene& scene, const Eigen::Vector3d& v_WB_W, double yaw_rate) {
+  const TruthState& truth = scene.plant->Truth();
+  const Eigen::Vector3d w_WB_B = truth.q_WB.conjugate() * Eigen::Vector3d(0.0, 0.0, yaw_rate);
+  return CameraTwistOnBody(truth.p_WB, truth.q_WB, v_WB_W, w_WB_B, scene.camera->X_WC());
+}
+
 int RunSensors(const std::string& scenario_path, const std::string& out_dir,
-               const std::vector<double>& scales) {
+               const std::vector<double>& scales, const std::vector<double>& velocity,
+               double yaw_rate_deg_s) {
   cv::setNumThreads(1);
   const Scenario scenario = LoadScenarioFile(scenario_path);
   SensorScene scene = MakeSensorScene(scenario, scenario.world.lighting);
-  const RgbdFrame frame = scene.camera->Render();
+  RgbdFrame frame = scene.camera->Render();
+  // The exposure as a run integrates it (sensors.camera_timing), for the given motion.
+  const CameraTimingConfig& timing = scenario.sensors.camera_timing;
+  const ShutterTiming shutter{timing.motion_blur ? scenario.sensors.camera.exposure_s : 0.0,
+                              timing.row_readout_s};
+  const Eigen::Vector3d v_WB_W(velocity[0], velocity[1], velocity[2]);
+  cv::Mat exposed;
+  IntegrateExposure(frame.color, frame.depth, frame.intrinsics,
+                    StartPoseTwist(scene, v_WB_W, yaw_rate_deg_s * 3.14159265358979323846 / 180.0),
+                    shutter, exposed);
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path out(out_dir);
   WritePng(out / "render.png", frame.color);
@@ -75,12 +94,17 @@ int RunSensors(const std::string& scenario_path, const std::string& out_dir,
               scenario.name.c_str(), out_dir.c_str());
   std::printf("  render: mean grey %.2f (light level %g left out, in photons instead)\n",
               MeanGrey(frame.color), scene.camera->light_level());
+  if (v_WB_W.norm() > 0.0 || yaw_rate_deg_s != 0.0) {
+    WritePng(out / "render_exposed.png", exposed);
+    std::printf("  exposed while moving at (%g, %g, %g) m/s, yaw rate %g deg/s -> "
+                "render_exposed.png\n", v_WB_W.x(), v_WB_W.y(), v_WB_W.z(), yaw_rate_deg_s);
+  }
   for (const double scale : scales) {
     CameraNoiseConfig config = scenario.sensors.camera;
     config.illuminance_scale = scale;
     const LowLightCamera camera(config, scene.camera->light_level());  // validates the scale
     RandomStream stream(scenario.seed, "camera");
-    const CameraImage image = camera.Apply(frame.color, stream);
+    const CameraImage image = camera.Apply(exposed, stream);
     char name[64];
     std::snprintf(name, sizeof name, "camera_scale_%g.png", scale);
     WritePng(out / name, image.bgr);
@@ -119,9 +143,19 @@ void AddSensorsCommand(CLI::App& app, int& exit_code) {
   command->add_option("--illuminance-scales", *scales,
                       "Camera illuminance scales to write (overrides sensors.camera)")
       ->delimiter(',');
+  auto velocity = std::make_shared<std::vector<double>>(std::vector<double>{0.0, 0.0, 0.0});
+  auto yaw_rate = std::make_shared<double>(0.0);
+  command->add_option("--velocity", *velocity,
+                      "The vehicle's velocity in W during the exposure, X,Y,Z [m/s] (motion blur "
+                      "and rolling shutter; default at rest)")
+      ->delimiter(',')
+      ->expected(3);
+  command->add_option("--yaw-rate", *yaw_rate,
+                      "The vehicle's turn rate about the vertical during the exposure [deg/s]");
   command->callback([=, &exit_code] {
-    exit_code = RunReportingErrors("dve sensors", *scenario_path,
-                                   [&] { return RunSensors(*scenario_path, *out_dir, *scales); });
+    exit_code = RunReportingErrors("dve sensors", *scenario_path, [&] {
+      return RunSensors(*scenario_path, *out_dir, *scales, *velocity, *yaw_rate);
+    });
   });
 }
 

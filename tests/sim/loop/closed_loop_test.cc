@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -179,8 +180,41 @@ TEST(ClosedLoopTest, EstimatorFedFlightFeedsTheEstimatorAtItsRates) {
   // The first frame (t = 0) fills the empty filter with new features.
   EXPECT_GT(loop->frames().front().update.frame.detected.Total(), 0);
   EXPECT_GT(loop->frames().front().update.frame.initialised.Total(), 0);
-  EXPECT_EQ(loop->estimator()->Estimate().t, loop->now_ns());  // the filter kept up
+  // The filter kept up: the last frame's stamp is late by the stamp jitter, under 1 ms.
+  EXPECT_GE(loop->estimator()->Estimate().t, loop->now_ns());
+  EXPECT_LT(loop->estimator()->Estimate().t, loop->now_ns() + SecondsToNs(1e-3));
   EXPECT_GT(loop->timing().render_s, 0.0);
+}
+
+TEST(ClosedLoopTest, CameraStampsAreLateByTheOffsetAndJitterAndFramesDrop) {
+  Scenario scenario = ShortEstimatorFlight();
+  CameraTimingConfig& timing = scenario.sensors.camera_timing;
+  timing.time_offset_s = 0.004;
+  timing.timestamp_jitter_s = 0.002;
+  timing.drop_probability = 0.3;
+  auto loop = ClosedLoop::ForScenario(scenario, nullptr);
+  std::vector<TimeNs> stamps;
+  loop->ObserveFrames([&stamps](const RgbdFrame& frame, const FeatureList&, const Estimator&) {
+    stamps.push_back(frame.t);
+  });
+  loop->Run();
+  // Of the 21 frames some are lost (about 6 on average) ...
+  const long delivered = loop->summary().camera_frames;
+  EXPECT_LT(delivered, 21);
+  EXPECT_GT(delivered, 10);
+  // (the frame of t = 0 is taken when the loop is made, before the observer is set)
+  EXPECT_LE(static_cast<long>(stamps.size()), delivered);
+  EXPECT_GE(static_cast<long>(stamps.size()) + 1, delivered);
+  // ... and each stamp is the frame's time on the 10 Hz grid plus 4 ms plus up to 2 ms.
+  std::vector<TimeNs> delays;
+  for (const TimeNs t : stamps) {
+    const TimeNs late = t % PeriodNs(10.0);
+    EXPECT_GE(late, SecondsToNs(0.004));
+    EXPECT_LT(late, SecondsToNs(0.006));
+    delays.push_back(late);
+  }
+  EXPECT_NE(*std::min_element(delays.begin(), delays.end()),
+            *std::max_element(delays.begin(), delays.end()));  // it varies
 }
 
 TEST(ClosedLoopTest, EqualEstimatorRunsWriteByteIdenticalEstimates) {

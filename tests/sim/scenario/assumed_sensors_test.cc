@@ -31,7 +31,8 @@ TEST(AssumedSensorsTest, EveryAssumedKeyFollowsItsSensorKey) {
       "name: other_sensors\n"
       "sensors:\n"
       "  imu: {gyro_noise_density: 1.0e-4, gyro_bias_random_walk: 2.0e-5,\n"
-      "        accel_noise_density: 2.0e-3, accel_bias_random_walk: 1.0e-4}\n"
+      "        accel_noise_density: 2.0e-3, accel_bias_random_walk: 1.0e-4,\n"
+      "        gyro_bias_instability: 1.0e-4, accel_bias_instability: 1.0e-3}\n"
       "  depth: {stereo_focal_px: 424.2, baseline_m: 0.055, subpixel_sigma_px: 0.1}\n",
       "other.yaml");
   const FilterConfig& f = s.estimator.filter;

@@ -3,3 +3,4 @@ dve_test(low_light_camera_test low_light_camera_test.cc LIBS dve_sensors LABELS 
 dve_test(d435_depth_test d435_depth_test.cc LIBS dve_sensors LABELS component)
 dve_test(imu_model_test imu_model_test.cc LIBS dve_sensors LABELS component)
 dve_test(allan_deviation_test allan_deviation_test.cc LIBS dve_sensors LABELS unit)
+dve_test(motion_blur_test motion_blur_test.cc LIBS dve_sensors LABELS unit)

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <string>
 #include <cstring>
 #include <vector>
 
 #include "sim/sensors/allan_deviation.h"
+#include "sim/sensors/bias_instability.h"
 
 namespace dve {
 namespace {
@@ -18,6 +21,7 @@ ImuConfig Noiseless() {
   ImuConfig c;
   c.gyro_noise_density = c.gyro_bias_random_walk = 0.0;
   c.accel_noise_density = c.accel_bias_random_walk = 0.0;
+  c.gyro_bias_instability = c.accel_bias_instability = 0.0;
   return c;
 }
 
@@ -52,9 +56,10 @@ TEST(ImuModelTest, AtRestAndLevelReadsPlusG) {
   EXPECT_LT(mean_w.norm(), 1e-4 * std::sqrt(3.0));
 }
 
-TEST(ImuModelTest, AllanDeviationOfATwoHourStaticLogRecoversTheDensities) {
-  const ImuConfig config;  // VN-100 preset
-  ImuModel imu(config, kRateHz, RandomStream(32, "imu"));
+// Two hours of a static, level IMU: the three gyro axes, then the three accelerometer axes
+// with gravity taken out, one vector of samples each.
+std::vector<std::vector<double>> TwoHourStaticLog(const ImuConfig& config, std::uint64_t seed) {
+  ImuModel imu(config, kRateHz, RandomStream(seed, "imu"));
   constexpr long kSamples = 2L * 3600 * 200;
   std::vector<std::vector<double>> axes(6, std::vector<double>(kSamples));
   const Eigen::Vector3d g_I(0.0, 0.0, 9.81);
@@ -65,6 +70,14 @@ TEST(ImuModelTest, AllanDeviationOfATwoHourStaticLogRecoversTheDensities) {
       axes[3 + i][k] = r.sample.f_I[i] - g_I[i];
     }
   }
+  return axes;
+}
+
+TEST(ImuModelTest, AllanDeviationOfATwoHourStaticLogRecoversTheDensities) {
+  // Without the bias instability, whose flicker would cover the random walk's line.
+  ImuConfig config;
+  config.gyro_bias_instability = config.accel_bias_instability = 0.0;
+  const std::vector<std::vector<double>> axes = TwoHourStaticLog(config, 32);
   const double dt = 1.0 / kRateHz;
   for (const bool gyro : {true, false}) {
     const double white = gyro ? config.gyro_noise_density : config.accel_noise_density;
@@ -92,6 +105,76 @@ TEST(ImuModelTest, AllanDeviationOfATwoHourStaticLogRecoversTheDensities) {
     EXPECT_NEAR(k_measured, walk, 0.20 * walk) << (gyro ? "gyro" : "accel");
     std::printf("Allan %s: N %.4g (preset %.4g), K %.4g (preset %.4g)\n", gyro ? "gyro" : "accel",
                 n_pooled, white, k_measured, walk);
+  }
+}
+
+TEST(ImuModelTest, AllanDeviationOfATwoHourStaticLogShowsTheBiasStabilityFloor) {
+  const ImuConfig config;  // VN-100 preset: 10 deg/h and 0.04 mg
+  const std::vector<std::vector<double>> axes = TwoHourStaticLog(config, 32);
+  const double dt = 1.0 / kRateHz;
+  for (const bool gyro : {true, false}) {
+    const char* sensor = gyro ? "gyro" : "accel";
+    const double stability = gyro ? config.gyro_bias_instability : config.accel_bias_instability;
+    const double white = gyro ? config.gyro_noise_density : config.accel_noise_density;
+    const double walk = gyro ? config.gyro_bias_random_walk : config.accel_bias_random_walk;
+    std::vector<std::vector<AllanPoint>> curves;
+    for (int axis = gyro ? 0 : 3; axis < (gyro ? 3 : 6); ++axis) {
+      curves.push_back(AllanDeviationCurve(axes[axis], dt, 10));
+      // White noise: slope -1/2 below 0.2 s, where the flicker adds under 10 % of the variance
+      // (seeds 1-8: -0.497 to -0.501).
+      EXPECT_NEAR(FitAllanSlope(curves.back(), 0.01, 0.2), -0.5, 0.05) << "axis " << axis;
+    }
+    const std::vector<AllanPoint> pooled = PoolAllanCurves(curves);
+    // The floor: the curve's minimum, as allan_variance_ros reads "bias instability". Seeds
+    // 1-8 of both sensors gave 0.91 to 1.03 of the spec (sd 0.03).
+    const auto lowest = std::min_element(
+        pooled.begin(), pooled.end(),
+        [](const AllanPoint& a, const AllanPoint& b) { return a.adev < b.adev; });
+    EXPECT_NEAR(lowest->adev, stability, 0.20 * stability) << sensor;
+    // Random walk: slope +1/2 over 100-800 s, once the model's white and flicker parts are
+    // taken out of the Allan variance. Two hours hold few clusters that long: seeds 1-8 of
+    // both sensors gave 0.26 to 0.66 (mean 0.49, sd 0.11), hence the wide bound; without the
+    // walk the rest would be scatter around zero.
+    const double flicker_variance =
+        BiasInstability(stability, white, walk, dt, RandomStream(1, "unused")).component_variance();
+    const std::vector<AllanPoint> walk_part = RemoveVariance(pooled, [&](double tau) {
+      return ImuAllanVariance(white, 0.0, flicker_variance, tau);
+    });
+    const double walk_slope = FitAllanSlope(walk_part, 100.0, 800.0);
+    EXPECT_NEAR(walk_slope, 0.5, 0.3) << sensor;
+    std::printf("Allan %s: floor %.4g at %.3g s (spec %.4g), walk slope %.3f\n", sensor,
+                lowest->adev, lowest->tau_s, stability, walk_slope);
+  }
+}
+
+TEST(ImuModelTest, BiasInstabilityBelowTheNoiseFloorIsRejected) {
+  ImuConfig config;
+  // White noise and random walk alone give sqrt(2 N K / sqrt(3)) = 1.68e-5 rad/s.
+  config.gyro_bias_instability = 1.5e-5;
+  try {
+    config.Validate();
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gyro_bias_instability"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(BiasInstability(1.5e-5, config.gyro_noise_density, config.gyro_bias_random_walk,
+                               0.005, RandomStream(1, "imu")),
+               std::invalid_argument);
+}
+
+TEST(ImuModelTest, BiasInstabilityHasItsOwnStream) {
+  // Turning the flicker off leaves the white noise and random walk as they were: the sample
+  // minus its recorded bias is the same.
+  ImuConfig off;
+  off.gyro_bias_instability = off.accel_bias_instability = 0.0;
+  ImuModel with(ImuConfig{}, kRateHz, RandomStream(5, "imu"));
+  ImuModel without(off, kRateHz, RandomStream(5, "imu"));
+  for (long k = 0; k < 100; ++k) {
+    const ImuReading a = with.Sample(AtRest(k));
+    const ImuReading b = without.Sample(AtRest(k));
+    EXPECT_NEAR((a.sample.w_WI_I - a.gyro_bias_I - (b.sample.w_WI_I - b.gyro_bias_I)).norm(), 0.0,
+                1e-15);
+    EXPECT_NE(a.gyro_bias_I, b.gyro_bias_I);
   }
 }
 
