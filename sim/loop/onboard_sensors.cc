@@ -31,7 +31,8 @@ ImuReading OnboardSensors::SampleImu() {
 std::optional<RgbdFrame> OnboardSensors::CaptureRgbd(double* render_s, double* models_s) {
   // Two draws a frame, whatever the settings, so that one setting does not shift the other.
   const bool dropped = timing_stream_.Uniform01() < timing_.drop_probability;
-  const double delay_s = timing_.time_offset_s + timing_.timestamp_jitter_s * timing_stream_.Uniform01();
+  const double delay_s =
+      timing_.time_offset_s + timing_.timestamp_jitter_s * timing_stream_.Uniform01();
   if (dropped) return std::nullopt;
   auto start = WallClock::now();
   const RgbdFrame rendered = onboard_camera_.Render();

@@ -18,6 +18,16 @@ Eigen::Matrix3d DrawErrorMatrix(double scale_sigma, double misalignment_sigma,
   return m;
 }
 
+const ImuConfig& Validated(const ImuConfig& config) {
+  config.Validate();
+  return config;
+}
+
+double SampleInterval(double rate_hz) {
+  RequirePositive("rate_hz", rate_hz);
+  return 1.0 / rate_hz;
+}
+
 }  // namespace
 
 ImuSiteTruth ImuSiteFromBody(const BodyTruth& body, const Eigen::Vector3d& p_BI,
@@ -34,8 +44,8 @@ ImuSiteTruth ImuSiteFromBody(const BodyTruth& body, const Eigen::Vector3d& p_BI,
 }
 
 ImuModel::ImuModel(const ImuConfig& config, double rate_hz, RandomStream stream)
-    : config_((config.Validate(), config)),
-      dt_s_((RequirePositive("rate_hz", rate_hz), 1.0 / rate_hz)),
+    : config_(Validated(config)),
+      dt_s_(SampleInterval(rate_hz)),
       stream_(std::move(stream)),
       gyro_flicker_(config_.gyro_bias_instability, config_.gyro_noise_density,
                     config_.gyro_bias_random_walk, dt_s_,

@@ -52,8 +52,8 @@ struct ImuReading {
 };
 
 /// The IMU of one run. Per axis, at sample k with dt = 1 / rate_hz:
-///   gyro  = M_g w + b_g[k] + c_g[k] + sigma_g / sqrt(dt) n,   b_g[k] = b_g[k-1] + sigma_bg sqrt(dt) n'
-///   accel = M_a f + b_a[k] + c_a[k] + sigma_a / sqrt(dt) n,   b_a[k] = b_a[k-1] + sigma_ba sqrt(dt) n'
+///   gyro  = M_g w + b_g[k] + c_g[k] + sigma_g / sqrt(dt) n,  b_g[k] = b_g[k-1] + sigma_bg sqrt(dt) n'
+///   accel = M_a f + b_a[k] + c_a[k] + sigma_a / sqrt(dt) n,  b_a[k] = b_a[k-1] + sigma_ba sqrt(dt) n'
 /// with M = I + diag(scale errors) + off-diagonal misalignment, b[0] the turn-on bias and c the
 /// bias instability (flicker, BiasInstability). The turn-on errors are drawn at construction
 /// (always, so enabling one does not shift the noise that follows); each sample then draws 6

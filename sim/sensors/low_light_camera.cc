@@ -206,7 +206,8 @@ void LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream,
     // Select without a branch: the coin is random, so a branch would often mispredict.
     const std::uint32_t keep_mask =
         0u - static_cast<std::uint32_t>((static_cast<std::uint32_t>(scaled) >> 12) < (entry >> 12));
-    return static_cast<std::uint16_t>(level.first_dn + ((i & keep_mask) | (entry & 0xFFFu & ~keep_mask)));
+    const std::uint32_t alias = entry & 0xFFFu;
+    return static_cast<std::uint16_t>(level.first_dn + ((i & keep_mask) | (alias & ~keep_mask)));
   };
   for (int row = 0; row < rendered_bgr.rows; ++row) {
     const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);

@@ -70,9 +70,9 @@ class LowLightCamera {
 
  private:
   struct Level {
-    std::uint32_t entry_offset = 0;        ///< first alias entry of this level (= first in probability_)
-    std::uint32_t support = 0;             ///< DN values from first_dn on, the table's size
-    std::uint32_t first_dn = 0;            ///< smallest DN with non-zero probability
+    std::uint32_t entry_offset = 0;  ///< first entry of this level, in entries_ and probability_
+    std::uint32_t support = 0;       ///< DN values from first_dn on, the table's size
+    std::uint32_t first_dn = 0;      ///< smallest DN with non-zero probability
   };
   /// Alias method: with entry i picked uniformly, output first_dn + i if the coin is below
   /// keep, else first_dn + alias. Packed as keep (a fraction of 2^20) << 12 | alias: the

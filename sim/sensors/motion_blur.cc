@@ -24,8 +24,10 @@ Eigen::Vector2d ImageVelocity(const CameraIntrinsics& k, const CameraTwist& twis
   const double inv_z = z > 0.0 ? 1.0 / z : 0.0;
   const Eigen::Vector3d& t = twist.v_WC_C;
   const Eigen::Vector3d& w = twist.w_WC_C;
-  const double dx = inv_z * (-t.x() + x * t.z()) + x * y * w.x() - (1.0 + x * x) * w.y() + y * w.z();
-  const double dy = inv_z * (-t.y() + y * t.z()) + (1.0 + y * y) * w.x() - x * y * w.y() - x * w.z();
+  const double dx =
+      inv_z * (-t.x() + x * t.z()) + x * y * w.x() - (1.0 + x * x) * w.y() + y * w.z();
+  const double dy =
+      inv_z * (-t.y() + y * t.z()) + (1.0 + y * y) * w.x() - x * y * w.y() - x * w.z();
   return {k.fx * dx, k.fy * dy};
 }
 

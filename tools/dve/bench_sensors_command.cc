@@ -35,7 +35,9 @@ double MedianMs(std::vector<double> ms) {
 
 void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = BenchGroup(app).add_subcommand(
-      "sensors", "Exposure (motion blur, rolling shutter), low-light camera and D435 depth models on one 640x480 dark-room frame, one core");
+      "sensors",
+      "Exposure (motion blur, rolling shutter), low-light camera and D435 depth models on one "
+      "640x480 dark-room frame, one core");
   auto frames = std::make_shared<int>(50);
   auto target_ms = std::make_shared<double>(4.0);
   command->add_option("--frames", *frames, "Frames to time (the median is reported)")
@@ -96,7 +98,7 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
     const double total = MedianMs(total_ms), baseline = MedianMs(baseline_ms);
     std::printf("sensors: %d frames of %dx%d (a render of the dark room), one thread, median CPU time\n",
                 *frames, render.cols, render.rows);
-    std::printf("  exposure       %7.3f ms  (motion blur and rolling shutter, 0.5 m/s and 0.2 rad/s)\n",
+    std::printf("  exposure       %7.3f ms  (blur and rolling shutter, 0.5 m/s and 0.2 rad/s)\n",
                 MedianMs(exposure_ms));
     std::printf("  camera model   %7.3f ms\n", MedianMs(camera_ms));
     std::printf("  depth model    %7.3f ms\n", MedianMs(depth_ms));
