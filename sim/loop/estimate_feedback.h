@@ -4,8 +4,9 @@
 #include <string>
 
 #include "estimator/estimator.h"
+#include "estimator/estimator_config.h"
 #include "estimator/feature_front_end.h"
-#include "sim/loop/closed_loop.h"
+#include "sim/loop/state_feedback.h"
 
 namespace dve {
 

@@ -1,0 +1,131 @@
+#include "sim/loop/onboard_estimation.h"
+
+#include <sstream>
+
+#include "estimator/core/so3.h"
+#include "sim/loop/wall_time.h"
+
+namespace dve {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+double Degrees(double rad) { return rad / kDegToRad; }
+
+// The estimator's extrinsics from the vehicle model at its present pose: C and B in I.
+FilterExtrinsicsConfig ModelExtrinsics(const TruthState& truth, const Eigen::Isometry3d& X_WC) {
+  const Eigen::Matrix3d R_IW = truth.q_WI.conjugate().toRotationMatrix();
+  FilterExtrinsicsConfig e;
+  e.p_IC_m = R_IW * (X_WC.translation() - truth.p_WI);
+  e.rpy_IC_deg = so3::ToRollPitchYaw(Eigen::Quaterniond(R_IW * X_WC.linear())).unaryExpr(&Degrees);
+  e.p_IB_m = R_IW * (truth.p_WB - truth.p_WI);
+  e.rpy_IB_deg =
+      so3::ToRollPitchYaw(Eigen::Quaterniond(R_IW * truth.q_WB.toRotationMatrix()))
+          .unaryExpr(&Degrees);
+  return e;
+}
+
+EstimatorConfig WithModelExtrinsics(EstimatorConfig config, const Plant& plant,
+                                    const OnboardSensors& sensors) {
+  config.filter.extrinsics = ModelExtrinsics(plant.Truth(), sensors.CameraPose());
+  return config;
+}
+
+}  // namespace
+
+OnboardEstimation::OnboardEstimation(const Scenario& scenario, Plant& plant)
+    : plant_(plant),
+      sensors_(scenario, plant),
+      config_(WithModelExtrinsics(scenario.estimator, plant, sensors_)),
+      feedback_(config_),
+      imu_schedule_("imu", scenario.rates.imu_period_ns()),
+      camera_schedule_("camera", scenario.rates.camera_period_ns()) {
+  feedback_.Start(plant.Truth());
+}
+
+void OnboardEstimation::SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summary,
+                                RunRecorder* recorder) {
+  if (imu_schedule_.FiresAt(t)) {
+    WallClock::time_point start = WallClock::now();
+    const ImuReading reading = sensors_.SampleImu();
+    timing.sensors_s += SecondsSince(start);
+    start = WallClock::now();
+    feedback_.AddImu(reading.sample);
+    timing.filter_s += SecondsSince(start);
+    ++summary.imu_samples;
+  }
+  if (!camera_schedule_.FiresAt(t)) return;
+  double render_s = 0.0, models_s = 0.0, front_end_s = 0.0, filter_s = 0.0;
+  const RgbdFrame frame = sensors_.CaptureRgbd(&render_s, &models_s);
+  FrameRecord record;
+  record.update = feedback_.AddRgbd(frame, &front_end_s, &filter_s);
+  record.mean_grey = sensors_.last_mean_grey();
+  record.render_mean_grey = sensors_.last_render_mean_grey();
+  record.audit = track_audit_.Update(estimator().filter().state().slots, frame.intrinsics,
+                                     sensors_.last_true_depth(), sensors_.CameraPose());
+  timing.render_s += render_s;
+  timing.sensors_s += models_s;
+  timing.front_end_s += front_end_s;
+  timing.filter_s += filter_s;
+  ++summary.camera_frames;
+  frames_.push_back(record);
+  if (frame_observer_) frame_observer_(frame, feedback_.last_detections(), estimator());
+  if (depth_observer_) depth_observer_(ObserveDepthOf(frame));
+  if (recorder) {
+    recorder->RecordFrame(record.update.frame, record.mean_grey, record.render_mean_grey,
+                          record.audit);
+  }
+}
+
+double OnboardEstimation::PositionError(const TruthState& truth) const {
+  return (feedback_.Current().p_WB - truth.p_WB).norm();
+}
+
+void OnboardEstimation::Record(const TruthState& truth, LoopSummary& summary,
+                               RunRecorder* recorder) const {
+  summary.max_position_error_m = std::max(summary.max_position_error_m, PositionError(truth));
+  if (recorder) recorder->RecordEstimate(feedback_.Current());
+}
+
+void OnboardEstimation::Summarise(LoopSummary& summary) const {
+  const filter::Divergence& d = estimator().divergence();
+  summary.diverged = d.diverged;
+  summary.divergence_t_s = d.diverged ? ToSeconds(d.t) : 0.0;
+  summary.divergence_reason = d.reason;
+}
+
+DepthObservation OnboardEstimation::ObserveDepthOf(const RgbdFrame& frame) const {
+  const TruthState& truth = plant_.Truth();
+  const StateEstimate estimate = feedback_.Current();
+  const Eigen::Isometry3d X_WB_true = Eigen::Translation3d(truth.p_WB) * truth.q_WB;
+  const Eigen::Isometry3d X_WB_estimate = Eigen::Translation3d(estimate.p_WB) * estimate.q_WB;
+  DepthObservation o;
+  o.t = frame.t;
+  o.intrinsics = frame.intrinsics;
+  o.depth_m = frame.depth;
+  o.true_depth_m = sensors_.last_true_depth();
+  o.X_WC_true = sensors_.CameraPose();
+  o.X_WC_estimate = X_WB_estimate * (X_WB_true.inverse() * o.X_WC_true);
+  o.estimate_diverged = estimator().divergence().diverged;
+  return o;
+}
+
+std::string OnboardEstimation::Wiring(const Scenario& scenario) const {
+  const RatesConfig& r = scenario.rates;
+  const FilterExtrinsicsConfig& e = config_.filter.extrinsics;
+  std::ostringstream out;
+  out << "  2. sensors    " << r.imu_hz << " Hz  IMU model at site 'imu' (stream 'imu') -> "
+      << "Estimator::AddImu\n"
+      << "               " << r.camera_hz << " Hz  render '" << scenario.render.camera << "' "
+      << scenario.render.width_px << "x" << scenario.render.height_px
+      << (scenario.render.shadows ? " (shadows)" : "") << " -> low-light camera "
+      << "(illuminance scale " << scenario.sensors.camera.illuminance_scale
+      << ", stream 'camera') + D435 depth (stream 'depth') -> front end (gamma "
+      << config_.features.selection.gamma << ") -> EKF\n"
+      << "               estimator W = plant W at t = 0 (started from the true state); "
+      << "extrinsics from the model: p_IC " << e.p_IC_m.transpose() << " m, rpy_IC "
+      << e.rpy_IC_deg.transpose() << " deg\n";
+  return out.str();
+}
+
+}  // namespace dve

@@ -1,0 +1,97 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "estimator/estimator.h"
+#include "sim/loop/clock.h"
+#include "sim/loop/estimate_feedback.h"
+#include "sim/loop/loop_summary.h"
+#include "sim/loop/loop_timing.h"
+#include "sim/loop/onboard_sensors.h"
+#include "sim/loop/run_recorder.h"
+#include "sim/loop/track_audit.h"
+#include "sim/physics/plant.h"
+#include "sim/scenario/scenario_config.h"
+
+namespace dve {
+
+/// One camera frame as the estimator-fed loop saw it.
+struct FrameRecord {
+  EstimatorUpdateReport update;   ///< detected / matched / gated / used by modality
+  double mean_grey = 0.0;         ///< mean grey of the image the estimator saw [8-bit DN]
+  double render_mean_grey = 0.0;  ///< mean grey of the render before the camera model [DN]
+  TrackAuditStats audit;          ///< tracked features against their true landmarks
+};
+
+/// One camera frame's depth and the camera poses it was seen from, for map building
+/// (estimator runs only, sim/mapping).
+struct DepthObservation {
+  TimeNs t = 0;                  ///< frame time [ns]
+  CameraIntrinsics intrinsics;   ///< of both depth images, registered to the colour camera
+  cv::Mat depth_m;               ///< D435 depth the estimator received, CV_32FC1 [m], 0 = none
+  cv::Mat true_depth_m;          ///< noise-free render depth, same layout
+  /// C in W from the estimate after this frame's update, through the true mounting X_BC.
+  Eigen::Isometry3d X_WC_estimate = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WC_true = Eigen::Isometry3d::Identity();  ///< C in W from the plant
+  bool estimate_diverged = false;  ///< the estimator has declared divergence (it stopped)
+};
+
+/// Stage 2 of the closed loop where an estimator runs: the onboard sensors fire on their own
+/// schedules (the IMU model at rates.imu_hz into Estimator::AddImu; at rates.camera_hz the
+/// render through the low-light camera and D435 depth models into the front end and the
+/// filter). The estimator's estimate is the feedback a flight's controller reads.
+class OnboardEstimation {
+ public:
+  /// Mounts the sensors on `plant` (which must outlive this) and starts the estimator from the
+  /// plant's present truth. The estimator runs with `scenario.estimator`, its extrinsics
+  /// replaced by the vehicle model's camera and IMU mounting (config()).
+  OnboardEstimation(const Scenario& scenario, Plant& plant);
+
+  /// The estimator's configuration as it runs.
+  const EstimatorConfig& config() const { return config_; }
+  const StateFeedback& feedback() const { return feedback_; }
+  const Estimator& estimator() const { return feedback_.estimator(); }
+  /// Every camera frame so far.
+  const std::vector<FrameRecord>& frames() const { return frames_; }
+
+  using FrameObserver =
+      std::function<void(const RgbdFrame&, const FeatureList& detections, const Estimator&)>;
+  void ObserveFrames(FrameObserver observer) { frame_observer_ = std::move(observer); }
+  using DepthObserver = std::function<void(const DepthObservation&)>;
+  void ObserveDepth(DepthObserver observer) { depth_observer_ = std::move(observer); }
+
+  /// Stage 2 at `t`: each sensor whose schedule fires, into the estimator; wall time into
+  /// `timing`, counts into `summary`, frames into `recorder` (when there is one).
+  void SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summary, RunRecorder* recorder);
+  /// Stage 4 at a control tick: the estimate's error into `summary` and the estimate into
+  /// `recorder`.
+  void Record(const TruthState& truth, LoopSummary& summary, RunRecorder* recorder) const;
+  /// The estimator's divergence report into `summary`.
+  void Summarise(LoopSummary& summary) const;
+  /// The position error of the present estimate against `truth` [m].
+  double PositionError(const TruthState& truth) const;
+
+  /// Stage 2's lines of ClosedLoop::Wiring.
+  std::string Wiring(const Scenario& scenario) const;
+
+ private:
+  DepthObservation ObserveDepthOf(const RgbdFrame& frame) const;
+
+  const Plant& plant_;
+  OnboardSensors sensors_;
+  EstimatorConfig config_;
+  EstimateFeedback feedback_;
+  Schedule imu_schedule_;
+  Schedule camera_schedule_;
+  TrackAudit track_audit_;
+  std::vector<FrameRecord> frames_;
+  FrameObserver frame_observer_;
+  DepthObserver depth_observer_;
+};
+
+}  // namespace dve
