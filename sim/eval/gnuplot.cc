@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/output/shell_quote.h"
+
 namespace dve::eval {
 namespace {
 
@@ -18,12 +20,6 @@ std::string Quoted(const std::string& text) {
     quoted += c;
     if (c == '\'') quoted += '\'';
   }
-  return quoted + "'";
-}
-
-std::string ShellQuoted(const std::string& text) {
-  std::string quoted = "'";
-  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return quoted + "'";
 }
 

@@ -9,15 +9,10 @@
 #include <stdexcept>
 
 #include "sim/output/atomic_file.h"
+#include "sim/output/shell_quote.h"
 
 namespace dve {
 namespace {
-
-std::string ShellQuoted(const std::string& text) {
-  std::string quoted = "'";
-  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
 
 std::string Absolute(const std::string& path) {
   return std::filesystem::absolute(path).lexically_normal().string();
