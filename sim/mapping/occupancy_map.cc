@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,6 +13,18 @@
 
 namespace dve::mapping {
 namespace {
+
+// liboctomap reports " done." on std::cout as it serialises; a run's stdout is the user's.
+class StdoutSilenced {
+ public:
+  StdoutSilenced() : user_stdout_(std::cout.rdbuf(nullptr)) {}
+  ~StdoutSilenced() { std::cout.rdbuf(user_stdout_); }
+  StdoutSilenced(const StdoutSilenced&) = delete;
+  StdoutSilenced& operator=(const StdoutSilenced&) = delete;
+
+ private:
+  std::streambuf* user_stdout_;
+};
 
 // An OctoMap key as one sortable integer (three 16-bit indices).
 std::uint64_t Packed(const octomap::OcTreeKey& key) {
@@ -95,7 +108,12 @@ void OccupancyMap::WriteBinary(const std::string& path) const {
   // changes no leaf, hence no observable state.
   tree_->updateInnerOccupancy();
   std::ostringstream bytes;
-  if (!tree_->writeBinaryConst(bytes)) {
+  bool written = false;
+  {
+    const StdoutSilenced quiet;
+    written = tree_->writeBinaryConst(bytes);
+  }
+  if (!written) {
     throw std::runtime_error(path + ": OctoMap could not serialise the map");
   }
   WriteFileAtomically(path, bytes.str());
