@@ -62,5 +62,6 @@ foreach(folder IN LISTS DVE_LIBRARY_FOLDERS)
   endif()
 endforeach()
 add_subdirectory(tests)
+dve_checked_tests_target()
 
 dve_check_estimator_dependencies()

@@ -30,6 +30,20 @@ function(dve_test name)
   # two builds testing at once never share a folder.
   set(environment "TEST_TMPDIR=${DVE_TEST_TMPDIR}" ${DVE_SANITIZER_ENVIRONMENT})
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "${environment}")
+  foreach(label IN LISTS T_LABELS)
+    set_property(GLOBAL APPEND PROPERTY DVE_TEST_TARGETS_${label} ${name})
+  endforeach()
+endfunction()
+
+# dve_checked_tests_target(): the target `checked_tests` builds what the sanitizer stage of CI
+# runs (the unit, component and fuzz tests, and `dve`, which component tests call), and not the
+# scenario tests it leaves to the normal build. Call it after every test is declared.
+function(dve_checked_tests_target)
+  get_property(unit GLOBAL PROPERTY DVE_TEST_TARGETS_unit)
+  get_property(component GLOBAL PROPERTY DVE_TEST_TARGETS_component)
+  get_property(fuzz GLOBAL PROPERTY DVE_FUZZ_TARGETS)
+  add_custom_target(checked_tests)
+  add_dependencies(checked_tests dve ${unit} ${component} ${fuzz})
 endfunction()
 
 # dve_fuzz_target(<name> <source>... LIBS <lib>... SEEDS <file>...)
@@ -53,6 +67,7 @@ function(dve_fuzz_target name)
   endif()
   target_link_libraries(${name} PRIVATE ${F_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  set_property(GLOBAL APPEND PROPERTY DVE_FUZZ_TARGETS ${name})
 
   list(TRANSFORM F_SEEDS PREPEND ${PROJECT_SOURCE_DIR}/)
   file(GLOB regressions CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/fuzz/${name}/*)
