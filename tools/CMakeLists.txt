@@ -28,9 +28,10 @@ add_executable(dve
   dve/bench_sensors_command.cc
   dve/calibrate_command.cc
   dve/sensors_command.cc
-  dve/sensor_scene.cc)
+  dve/sensor_scene.cc
+  dve/dataset_commands.cc)
 target_include_directories(dve PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(dve PRIVATE dve_scenario dve_render dve_eval dve_loop dve_run dve_study dve_mapping dve_estimator dve_random
+target_link_libraries(dve PRIVATE dve_scenario dve_render dve_eval dve_loop dve_run dve_dataset dve_study dve_mapping dve_estimator dve_random
                       dve_features dve_feature_eval dve_sensors dve_output
                       CLI11::CLI11 mujoco::mujoco opencv_core opencv_imgcodecs opencv_imgproc opencv_videoio
                       nlohmann_json::nlohmann_json)

@@ -85,8 +85,10 @@ std::unique_ptr<ClosedLoop> ClosedLoop::TruthFedFlight(const Scenario& scenario,
 }
 
 std::unique_ptr<ClosedLoop> ClosedLoop::EstimatorFedFlight(const Scenario& scenario,
-                                                            RunRecorder* recorder) {
+                                                            RunRecorder* recorder,
+                                                            SensorTaps taps) {
   std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "estimator_fed_flight", recorder));
+  loop->taps_ = std::move(taps);
   loop->StartFlight();
   loop->AttachEstimator();
   loop->SenseAndEstimate();  // the IMU sample and the frame of t = 0
@@ -120,8 +122,10 @@ void ClosedLoop::AttachEstimator() {
 }
 
 std::unique_ptr<ClosedLoop> ClosedLoop::HandheldPathRun(const Scenario& scenario,
-                                                        RunRecorder* recorder) {
+                                                        RunRecorder* recorder,
+                                                        SensorTaps taps) {
   std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "handheld_path", recorder));
+  loop->taps_ = std::move(taps);
   loop->path_.emplace(scenario.reference.handheld);
   const KinematicSample start = loop->path_->At(0.0);
   loop->plant_.Reset(start.p_WB, start.q_WB);
@@ -136,9 +140,13 @@ std::unique_ptr<ClosedLoop> ClosedLoop::HandheldPathRun(const Scenario& scenario
 }
 
 std::unique_ptr<ClosedLoop> ClosedLoop::ForScenario(const Scenario& scenario,
-                                                    RunRecorder* recorder) {
-  if (scenario.reference.kind == "handheld") return HandheldPathRun(scenario, recorder);
-  if (scenario.control.feedback == "estimate") return EstimatorFedFlight(scenario, recorder);
+                                                    RunRecorder* recorder, SensorTaps taps) {
+  if (scenario.reference.kind == "handheld") {
+    return HandheldPathRun(scenario, recorder, std::move(taps));
+  }
+  if (scenario.control.feedback == "estimate") {
+    return EstimatorFedFlight(scenario, recorder, std::move(taps));
+  }
   return TruthFedFlight(scenario, recorder);
 }
 
@@ -245,6 +253,7 @@ void ClosedLoop::SenseAndEstimate() {
     start = WallClock::now();
     estimate_feedback_->AddImu(reading.sample);
     timing_.filter_s += SecondsSince(start);
+    if (taps_.imu) taps_.imu(reading, plant_.Truth());
     ++summary_.imu_samples;
   }
   if (camera_schedule_.FiresAt(t)) {
@@ -263,6 +272,7 @@ void ClosedLoop::SenseAndEstimate() {
     timing_.filter_s += filter_s;
     ++summary_.camera_frames;
     frames_.push_back(record);
+    if (taps_.camera) taps_.camera(frame, record, estimate_feedback_->last_detections());
     if (frame_observer_) {
       frame_observer_(frame, estimate_feedback_->last_detections(),
                       estimate_feedback_->estimator());

@@ -18,6 +18,7 @@
 #include "sim/loop/track_audit.h"
 #include "sim/physics/plant.h"
 #include "sim/scenario/scenario_config.h"
+#include "sim/sensors/imu_model.h"
 
 namespace dve {
 
@@ -81,6 +82,17 @@ struct DepthObservation {
   bool estimate_diverged = false;  ///< the estimator has declared divergence (it stopped)
 };
 
+/// Taps on what the onboard sensors produce, exactly as the estimator receives it (estimator
+/// runs only; for dataset export, sim/dataset). Given to the factory, so that the samples of
+/// t = 0, taken while the loop is built, are seen too.
+struct SensorTaps {
+  /// Every IMU sample, with the plant's truth at its tick.
+  std::function<void(const ImuReading&, const TruthState&)> imu;
+  /// Every camera frame after the estimator's update: the frame, its record (light, update
+  /// report) and the front end's detections.
+  std::function<void(const RgbdFrame&, const FrameRecord&, const FeatureList& detections)> camera;
+};
+
 /// The closed loop: one ordered step per physics tick (DESIGN.md "The closed loop").
 ///   1. the plant applies the command held from the last control tick (through the attitude
 ///      loop at the physics rate) and advances one tick; kinematic variants place the body on
@@ -105,15 +117,18 @@ class ClosedLoop {
   /// estimate). The estimator starts from the true state at t = 0 (EstimateFeedback), with
   /// estimator.filter.extrinsics replaced by the vehicle model's camera and IMU mounting.
   static std::unique_ptr<ClosedLoop> EstimatorFedFlight(const Scenario& scenario,
-                                                        RunRecorder* recorder);
+                                                        RunRecorder* recorder,
+                                                        SensorTaps taps = {});
   /// The sensor unit carried along reference.handheld, moved kinematically; no controller.
   /// With control.feedback: estimate the sensors and the estimator run along (as in the
   /// estimator-fed flight), and their estimate is recorded; nothing reads it.
   static std::unique_ptr<ClosedLoop> HandheldPathRun(const Scenario& scenario,
-                                                     RunRecorder* recorder);
+                                                     RunRecorder* recorder,
+                                                     SensorTaps taps = {});
   /// The variant the scenario asks for (reference.kind handheld, else control.feedback).
+  /// `taps` see the sensors of the variants that have them.
   static std::unique_ptr<ClosedLoop> ForScenario(const Scenario& scenario,
-                                                 RunRecorder* recorder);
+                                                 RunRecorder* recorder, SensorTaps taps = {});
 
   ~ClosedLoop();
 
@@ -194,6 +209,7 @@ class ClosedLoop {
   std::vector<FrameRecord> frames_;
   FrameObserver frame_observer_;
   DepthObserver depth_observer_;
+  SensorTaps taps_;
   TrackAudit track_audit_;
   // Hand-held runs.
   std::optional<HandheldPath> path_;

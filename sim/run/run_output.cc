@@ -100,13 +100,20 @@ RunScore ScoreRun(const std::string& run_dir) {
 
 void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResult& result,
                     const std::string& run_dir, const mapping::ScoredMaps* maps) {
-  const Scenario& scenario = loop.scenario();
+  WriteRunOutput(RunOutputSource{loop.scenario(), loop.variant(), loop.summary(), loop.flies(),
+                                 loop.frames()},
+                 score, result, run_dir, maps);
+}
+
+void WriteRunOutput(const RunOutputSource& run, const RunScore& score, const RunResult& result,
+                    const std::string& run_dir, const mapping::ScoredMaps* maps) {
+  const Scenario& scenario = run.scenario;
   const std::vector<CriterionResult>& criteria = result.criteria;
-  const LoopSummary& s = loop.summary();
+  const LoopSummary& s = run.summary;
   nlohmann::ordered_json metrics;
   metrics["scenario"] = scenario.name;
   metrics["seed"] = scenario.seed;
-  metrics["variant"] = loop.variant();
+  metrics["variant"] = run.variant;
   metrics["outcome"] = OutcomeName(result.outcome);
   metrics["outcome_reason"] = result.reason;
   metrics["end_t_s"] = result.end_t_s;
@@ -116,7 +123,7 @@ void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResu
   metrics["final_drift_percent"] = score.posyaw.drift.final_error_percent;
   metrics["final_drift_m"] = score.posyaw.drift.final_error_m;
   metrics["distance_travelled_m"] = score.posyaw.drift.distance_travelled_m;
-  if (loop.flies()) {
+  if (run.flies) {
     metrics["tracking_rms_m"] = s.tracking_rms_m;
     metrics["tracking_max_m"] = s.tracking_max_m;
   }
@@ -140,14 +147,14 @@ void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResu
       eval::Match(gt, est, eval::Associate(gt, est, score.posyaw.options.max_difference_s, 0.0));
   eval::DrawTopView(matched, score.posyaw.ate.transform, run_dir + "/top_view.png");
   eval::DrawAxisErrors(score.posyaw.ate, run_dir + "/axis_error.png");
-  DrawFeatures(loop.frames(), run_dir + "/features.png");
-  DrawLight(loop.frames(), run_dir + "/light.png");
+  DrawFeatures(run.frames, run_dir + "/features.png");
+  DrawLight(run.frames, run_dir + "/light.png");
 
   eval::HtmlReport report;
   report.title = "Run " + scenario.name;
   report.facts = {"scenario: " + scenario.name + ", seed " + std::to_string(scenario.seed) +
                       ", " + Fixed(s.simulated_s, 1) + " s simulated",
-                  "variant: " + loop.variant() + ", " + std::to_string(s.camera_frames) +
+                  "variant: " + run.variant + ", " + std::to_string(s.camera_frames) +
                       " camera frames, gamma " +
                       Fixed(scenario.estimator.features.selection.gamma, 2),
                   "alignment: posyaw (4-DoF), " + std::to_string(score.posyaw.pairs) + " pairs"};
@@ -161,7 +168,7 @@ void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResu
       {"outcome", std::string(OutcomeName(result.outcome)) +
                       (result.reason.empty() ? "" : " (" + result.reason + ")"),
        "", result.passed()}};
-  if (loop.flies()) {
+  if (run.flies) {
     report.metrics.push_back({"tracking RMS [m]", Fixed(s.tracking_rms_m, 4), "", true});
   }
   if (maps) {

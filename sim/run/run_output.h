@@ -25,9 +25,21 @@ struct RunScore {
 /// than 3 poses match.
 RunScore ScoreRun(const std::string& run_dir);
 
+/// What a run's output describes: the closed loop's, or a replay's (sim/dataset/replay.h).
+struct RunOutputSource {
+  const Scenario& scenario;               ///< the configuration that ran
+  const std::string& variant;             ///< the loop's variant, or "replay"
+  const LoopSummary& summary;
+  bool flies;                             ///< a flown vehicle (tracking error is reported)
+  const std::vector<FrameRecord>& frames; ///< every camera frame
+};
+
 /// Writes metrics.json, top_view.png, axis_error.png, features.png, light.png and
 /// report.html into the run directory: the score, the outcome and the criteria of `result`;
 /// with `maps` (written by RunMaps::Write) also their metrics ("map" in metrics.json) and figure.
+void WriteRunOutput(const RunOutputSource& run, const RunScore& score, const RunResult& result,
+                    const std::string& run_dir, const mapping::ScoredMaps* maps = nullptr);
+/// The same for a closed loop that has run.
 void WriteRunOutput(const ClosedLoop& loop, const RunScore& score, const RunResult& result,
                     const std::string& run_dir, const mapping::ScoredMaps* maps = nullptr);
 

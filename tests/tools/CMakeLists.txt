@@ -39,9 +39,14 @@ dve_test(run_map_test run_map_test.cc LIBS dve_scenario dve_test_utilities nlohm
          LABELS scenario)
 target_compile_definitions(run_map_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(run_map_test dve)
-dve_test(bad_input_catalogue_test bad_input_catalogue_test.cc LABELS component)
+dve_test(bad_input_catalogue_test bad_input_catalogue_test.cc LIBS opencv_core opencv_imgcodecs
+         LABELS component)
 target_compile_definitions(bad_input_catalogue_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(bad_input_catalogue_test dve)
 dve_test(determinism_test determinism_test.cc LABELS scenario)
 target_compile_definitions(determinism_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(determinism_test dve)
+dve_test(dataset_commands_test dataset_commands_test.cc LIBS yaml-cpp nlohmann_json::nlohmann_json
+         LABELS scenario)
+target_compile_definitions(dataset_commands_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(dataset_commands_test dve)

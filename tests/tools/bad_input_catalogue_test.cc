@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tests/test_utilities/run_dve.h"
+#include "tests/test_utilities/tiny_euroc.h"
 
 namespace dve {
 namespace {
@@ -159,6 +160,77 @@ TEST(BadInputCatalogueTest, OutputFolderThatIsNotAPreviousRun) {
                                   "' exists and is not a previous result (it has no result.json)"));
   EXPECT_TRUE(std::filesystem::exists(out + "/notes.txt"));  // untouched
   EXPECT_FALSE(std::filesystem::exists(out + "/truth.csv"));
+}
+
+// A hand-written EuRoC dataset (tests/test_utilities/tiny_euroc.h), fresh for each row.
+std::string TinyEuroc(const std::string& name) {
+  return testing::WriteTinyEuroc(::testing::TempDir() + name);
+}
+
+testing::DveResult Replay(const std::string& dataset) {
+  return RunDve("replay " + dataset + " --format euroc --out " + Fresh("c_replay_out"));
+}
+
+TEST(BadInputCatalogueTest, MissingDatasetFile) {
+  const std::string dataset = TinyEuroc("c_missing");
+  std::filesystem::remove(dataset + "/mav0/imu0/data.csv");
+  const auto r = Replay(dataset);
+  EXPECT_EQ(r.exit_code, kBadInput) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("dve replay: mav0/imu0/data.csv: cannot open the file"));
+  std::filesystem::remove(dataset + "/kalibr_camchain.yaml");
+  std::ofstream(dataset + "/mav0/imu0/data.csv") << "#timestamp\n1,0,0,0,0,0,9.81\n";
+  const auto no_calibration = Replay(dataset);
+  EXPECT_EQ(no_calibration.exit_code, kBadInput) << no_calibration.output;
+  EXPECT_THAT(no_calibration.output, HasSubstr("kalibr_camchain.yaml: cannot open the "
+                                               "calibration file"));
+}
+
+TEST(BadInputCatalogueTest, TruncatedDatasetCsv) {
+  const std::string dataset = TinyEuroc("c_truncated");
+  testing::ReplaceLine(dataset + "/mav0/imu0/data.csv", 52, "1403636580250000000,0.001,-0.0");
+  const auto r = Replay(dataset);
+  EXPECT_EQ(r.exit_code, kBadInput) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("dve replay: mav0/imu0/data.csv:52: expected 7 comma-separated "
+                                  "columns, got 3 (a truncated or malformed row)"));
+}
+
+TEST(BadInputCatalogueTest, NonMonotonicDatasetStamps) {
+  const std::string dataset = TinyEuroc("c_stamps");
+  testing::ReplaceLine(dataset + "/mav0/imu0/data.csv", 6,
+                       "1403636580000000000,0.001,-0.002,0.0005,0.01,-0.02,9.81");
+  const auto r = Replay(dataset);
+  EXPECT_EQ(r.exit_code, kBadInput) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("dve replay: mav0/imu0/data.csv:6: timestamps must increase: "
+                                  "1403636580000000000 ns after 1403636580015000000 ns"));
+}
+
+TEST(BadInputCatalogueTest, DatasetImageOfTheWrongSize) {
+  const std::string dataset = TinyEuroc("c_image_size");
+  cv::imwrite(dataset + "/mav0/cam0/data/1403636580100000000.png",
+              cv::Mat(24, 32, CV_8UC1, cv::Scalar(90)));
+  const auto r = Replay(dataset);
+  EXPECT_EQ(r.exit_code, kBadInput) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("dve replay: mav0/cam0/data.csv:3: " + dataset +
+                                  "/mav0/cam0/data/1403636580100000000.png: the image is "
+                                  "32x24, the calibration says 64x48"));
+  EXPECT_FALSE(std::filesystem::exists(::testing::TempDir() + "c_replay_out"));
+}
+
+TEST(BadInputCatalogueTest, NanInDatasetImu) {
+  const std::string dataset = TinyEuroc("c_nan");
+  testing::ReplaceLine(dataset + "/mav0/imu0/data.csv", 4,
+                       "1403636580010000000,0.001,nan,0.0005,0.01,-0.02,9.81");
+  const auto r = Replay(dataset);
+  EXPECT_EQ(r.exit_code, kBadInput) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("dve replay: mav0/imu0/data.csv:4: column 3: 'nan' is not a "
+                                  "finite number"));
+}
+
+// The tiny dataset as it is replays: the rows above fail for their fault alone.
+TEST(BadInputCatalogueTest, TheTinyDatasetReplays) {
+  const auto r = Replay(TinyEuroc("c_good"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(::testing::TempDir() + "c_replay_out/result.json"));
 }
 
 }  // namespace

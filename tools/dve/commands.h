@@ -40,6 +40,9 @@ void AddScoreCommand(CLI::App& app, int& exit_code);
 void AddBenchFilterCommand(CLI::App& app, int& exit_code);
 void AddBenchFeaturesCommand(CLI::App& app, int& exit_code);
 void AddEvalFeaturesCommand(CLI::App& app, int& exit_code);
+/// `dve export` and `dve replay` (sim/dataset).
+void AddExportCommand(CLI::App& app, int& exit_code);
+void AddReplayCommand(CLI::App& app, int& exit_code);
 
 /// The `dve bench` group, created on first use: each benchmark registers itself as
 /// `dve bench <what>` under it, so the group exists only once a benchmark does.

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
   AddBenchFilterCommand(app, exit_code);
   AddBenchFeaturesCommand(app, exit_code);
   AddEvalFeaturesCommand(app, exit_code);
+  AddExportCommand(app, exit_code);
+  AddReplayCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

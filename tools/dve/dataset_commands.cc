@@ -1,0 +1,130 @@
+// `dve export` (a scenario's sensor streams as a dataset) and `dve replay` (the estimator on a
+// dataset, written as a run directory).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "sim/dataset/export_scenario.h"
+#include "sim/dataset/replay.h"
+#include "sim/output/atomic_file.h"
+#include "sim/scenario/scenario_yaml.h"
+#include "tools/dve/commands.h"
+#include "tools/dve/progress_display.h"
+
+namespace dve::cli {
+namespace {
+
+struct ExportArguments {
+  std::string scenario;
+  std::string format;
+  std::string out;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::vector<std::string> set;
+};
+
+int Export(const ExportArguments& args) {
+  std::vector<ScenarioOverride> overrides;
+  for (const std::string& assignment : args.set) {
+    overrides.push_back(ParseScenarioOverride(assignment));
+  }
+  Scenario scenario = LoadScenarioFile(args.scenario, overrides);
+  if (args.seed_given) scenario.seed = args.seed;
+  dataset::ExportOptions options;
+  options.format = dataset::ParseFormat(args.format);
+  options.out = args.out;
+  ProgressDisplay progress("dve export", "s simulated", 10.0);
+  options.on_progress = [&progress](double simulated_s, double duration_s, double wall_s) {
+    progress.Update(simulated_s, duration_s, wall_s, "");
+  };
+  const dataset::ExportSummary s = dataset::ExportScenario(scenario, options);
+  progress.Finish();
+  std::printf("exported %s (seed %llu) as %s: %ld frames, %ld IMU samples, %ld ground-truth "
+              "poses, %d files in %s\n",
+              scenario.name.c_str(), static_cast<unsigned long long>(scenario.seed),
+              args.format.c_str(), s.frames, s.imu_samples, s.ground_truth_samples, s.files,
+              args.out.c_str());
+  std::printf("%.2f s simulated in %.2f s wall: %.1f frames written per second\n",
+              s.simulated_s, s.wall_s, s.frames / s.wall_s);
+  if (!s.stop_reason.empty()) {
+    std::printf("the run stopped early at %.2f s (%s): the dataset ends there\n", s.simulated_s,
+                s.stop_reason.c_str());
+  }
+  return kExitSuccess;
+}
+
+struct ReplayArguments {
+  std::string dataset;
+  std::string format;
+  std::string calib;
+  std::string out;
+};
+
+int Replay(const ReplayArguments& args) {
+  const dataset::Format format = dataset::ParseFormat(args.format);
+  const std::unique_ptr<dataset::DatasetReader> reader =
+      dataset::OpenDataset(format, args.dataset);
+  const dataset::ReplaySetup setup = dataset::LoadReplaySetup(args.dataset, *reader, args.calib);
+  std::string name = std::filesystem::path(args.dataset).filename().string();
+  if (name.empty()) name = std::filesystem::path(args.dataset).parent_path().filename().string();
+  const std::string out = args.out.empty() ? "runs/replay_" + name : args.out;
+  std::printf("replay %s (%s): %zu frames, %zu IMU samples, %zu ground-truth poses\n  %s\n",
+              args.dataset.c_str(), args.format.c_str(), reader->frame_times().size(),
+              reader->imu().size(), reader->ground_truth().size(), setup.description.c_str());
+  std::fflush(stdout);
+  StagedDirectory run_dir(out, "result.json");
+  const RunResult result = dataset::Replay(*reader, setup, run_dir.staging().string());
+  run_dir.Commit();
+  const RunDiagnostics& d = result.diagnostics;
+  if (d.has_estimate) {
+    std::printf("estimate: ATE RMSE %.4f m (posyaw), %.4f m (no alignment); final drift %.3f %% "
+                "of %.2f m\n",
+                d.ate_rmse_m, d.ate_unaligned_rmse_m, d.final_drift_percent,
+                result.metrics.distance_travelled_m);
+  }
+  for (const CriterionResult& c : result.criteria) {
+    std::printf("%s %s: %s (limit %s)\n", c.passed ? "PASS" : "FAIL", c.name.c_str(),
+                c.measured.c_str(), c.limit.c_str());
+  }
+  std::printf("outcome: %s at %.2f s%s\nrun directory: %s\n", OutcomeName(result.outcome),
+              result.end_t_s, result.reason.empty() ? "" : (": " + result.reason).c_str(),
+              out.c_str());
+  return result.passed() ? kExitSuccess : kExitCriteriaFailed;
+}
+
+}  // namespace
+
+void AddExportCommand(CLI::App& app, int& exit_code) {
+  CLI::App* command = app.add_subcommand(
+      "export", "Run a scenario and write what its onboard sensors produced as a dataset");
+  auto args = std::make_shared<ExportArguments>();
+  command->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  command->add_option("--format", args->format, "Dataset format: euroc, tum or rosbag")
+      ->required();
+  command->add_option("--out", args->out, "Dataset folder (appears only when complete)")
+      ->required();
+  command->add_option("--seed", args->seed, "Root seed (overrides the scenario's)")
+      ->each([args](const std::string&) { args->seed_given = true; });
+  command->add_option("--set", args->set, "Set a scenario key (KEY=VALUE), as for dve run");
+  command->callback([args, &exit_code] {
+    exit_code = RunReportingErrors("dve export", args->scenario, [&] { return Export(*args); });
+  });
+}
+
+void AddReplayCommand(CLI::App& app, int& exit_code) {
+  CLI::App* command = app.add_subcommand(
+      "replay", "Run the estimator open-loop on a dataset and write a run directory");
+  auto args = std::make_shared<ReplayArguments>();
+  command->add_option("dataset", args->dataset, "Dataset folder (or a .bag file)")->required();
+  command->add_option("--format", args->format, "Dataset format: euroc, tum or rosbag")
+      ->required();
+  command->add_option("--calib", args->calib,
+                      "Kalibr camchain (intrinsics, T_cam_imu) instead of the dataset's");
+  command->add_option("--out", args->out, "Run directory (default runs/replay_<dataset>)");
+  command->callback([args, &exit_code] {
+    exit_code = RunReportingErrors("dve replay", args->dataset, [&] { return Replay(*args); });
+  });
+}
+
+}  // namespace dve::cli
