@@ -32,10 +32,11 @@ std::unique_ptr<ClosedLoop> ClosedLoop::TruthFedFlight(const Scenario& scenario,
 }
 
 std::unique_ptr<ClosedLoop> ClosedLoop::EstimatorFedFlight(const Scenario& scenario,
-                                                            RunRecorder* recorder) {
+                                                            RunRecorder* recorder,
+                                                            SensorTaps taps) {
   std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "estimator_fed_flight", recorder));
   loop->PlaceAtStart();
-  loop->AttachEstimation();
+  loop->AttachEstimation(std::move(taps));
   loop->motion_ =
       std::make_unique<RotorFlight>(scenario, loop->plant_, loop->estimation_->feedback());
   loop->Begin();
@@ -43,18 +44,23 @@ std::unique_ptr<ClosedLoop> ClosedLoop::EstimatorFedFlight(const Scenario& scena
 }
 
 std::unique_ptr<ClosedLoop> ClosedLoop::HandheldPathRun(const Scenario& scenario,
-                                                        RunRecorder* recorder) {
+                                                        RunRecorder* recorder,
+                                                        SensorTaps taps) {
   std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "handheld_path", recorder));
   loop->motion_ = std::make_unique<CarriedPath>(scenario.reference.handheld, loop->plant_);
-  if (scenario.control.feedback == "estimate") loop->AttachEstimation();
+  if (scenario.control.feedback == "estimate") loop->AttachEstimation(std::move(taps));
   loop->Begin();
   return loop;
 }
 
 std::unique_ptr<ClosedLoop> ClosedLoop::ForScenario(const Scenario& scenario,
-                                                    RunRecorder* recorder) {
-  if (scenario.reference.kind == "handheld") return HandheldPathRun(scenario, recorder);
-  if (scenario.control.feedback == "estimate") return EstimatorFedFlight(scenario, recorder);
+                                                    RunRecorder* recorder, SensorTaps taps) {
+  if (scenario.reference.kind == "handheld") {
+    return HandheldPathRun(scenario, recorder, std::move(taps));
+  }
+  if (scenario.control.feedback == "estimate") {
+    return EstimatorFedFlight(scenario, recorder, std::move(taps));
+  }
   return TruthFedFlight(scenario, recorder);
 }
 
@@ -64,8 +70,8 @@ void ClosedLoop::PlaceAtStart() {
                so3::FromRollPitchYaw(0.0, 0.0, world.start_yaw_deg * M_PI / 180.0));
 }
 
-void ClosedLoop::AttachEstimation() {
-  estimation_ = std::make_unique<OnboardEstimation>(scenario_, plant_);
+void ClosedLoop::AttachEstimation(SensorTaps taps) {
+  estimation_ = std::make_unique<OnboardEstimation>(scenario_, plant_, std::move(taps));
   scenario_.estimator = estimation_->config();  // the configuration that runs is the one recorded
 }
 

@@ -37,15 +37,18 @@ class ClosedLoop {
   /// estimate). The estimator starts from the true state at t = 0, with
   /// estimator.filter.extrinsics replaced by the vehicle model's camera and IMU mounting.
   static std::unique_ptr<ClosedLoop> EstimatorFedFlight(const Scenario& scenario,
-                                                        RunRecorder* recorder);
+                                                        RunRecorder* recorder,
+                                                        SensorTaps taps = {});
   /// The sensor unit carried along reference.handheld, moved kinematically; no controller.
   /// With control.feedback: estimate the sensors and the estimator run along (as in the
   /// estimator-fed flight), and their estimate is recorded; nothing reads it.
   static std::unique_ptr<ClosedLoop> HandheldPathRun(const Scenario& scenario,
-                                                     RunRecorder* recorder);
+                                                     RunRecorder* recorder,
+                                                     SensorTaps taps = {});
   /// The variant the scenario asks for (reference.kind handheld, else control.feedback).
+  /// `taps` see the sensors of the variants that have them.
   static std::unique_ptr<ClosedLoop> ForScenario(const Scenario& scenario,
-                                                 RunRecorder* recorder);
+                                                 RunRecorder* recorder, SensorTaps taps = {});
 
   ~ClosedLoop();
 
@@ -90,7 +93,7 @@ class ClosedLoop {
   /// Puts the vehicle at the world's start pose, at rest (the flight variants).
   void PlaceAtStart();
   /// Stage 2 for the variants with an estimator; the scenario records its configuration.
-  void AttachEstimation();
+  void AttachEstimation(SensorTaps taps);
   /// Stages 2-4 at t = 0, so that the first command and sample exist before the first tick.
   void Begin();
   void ControlAndRecord();  // stages 3 and 4 at the present tick

@@ -33,13 +33,14 @@ EstimatorConfig WithModelExtrinsics(EstimatorConfig config, const Plant& plant,
 
 }  // namespace
 
-OnboardEstimation::OnboardEstimation(const Scenario& scenario, Plant& plant)
+OnboardEstimation::OnboardEstimation(const Scenario& scenario, Plant& plant, SensorTaps taps)
     : plant_(plant),
       sensors_(scenario, plant),
       config_(WithModelExtrinsics(scenario.estimator, plant, sensors_)),
       feedback_(config_),
       imu_schedule_("imu", scenario.rates.imu_period_ns()),
-      camera_schedule_("camera", scenario.rates.camera_period_ns()) {
+      camera_schedule_("camera", scenario.rates.camera_period_ns()),
+      taps_(std::move(taps)) {
   feedback_.Start(plant.Truth());
 }
 
@@ -52,6 +53,7 @@ void OnboardEstimation::SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summa
     start = WallClock::now();
     feedback_.AddImu(reading.sample);
     timing.filter_s += SecondsSince(start);
+    if (taps_.imu) taps_.imu(reading, plant_.Truth());
     ++summary.imu_samples;
   }
   if (!camera_schedule_.FiresAt(t)) return;
@@ -69,6 +71,7 @@ void OnboardEstimation::SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summa
   timing.filter_s += filter_s;
   ++summary.camera_frames;
   frames_.push_back(record);
+  if (taps_.camera) taps_.camera(frame, record, feedback_.last_detections());
   if (frame_observer_) frame_observer_(frame, feedback_.last_detections(), estimator());
   if (depth_observer_) depth_observer_(ObserveDepthOf(frame));
   if (recorder) {

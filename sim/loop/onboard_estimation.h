@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -41,6 +42,16 @@ struct DepthObservation {
   bool estimate_diverged = false;  ///< the estimator has declared divergence (it stopped)
 };
 
+/// Taps on what the onboard sensors produce, exactly as the estimator receives it (for dataset
+/// export, sim/dataset). Given at construction, so that the samples of t = 0 are seen too.
+struct SensorTaps {
+  /// Every IMU sample, with the plant's truth at its tick.
+  std::function<void(const ImuReading&, const TruthState&)> imu;
+  /// Every camera frame after the estimator's update: the frame, its record (light, update
+  /// report) and the front end's detections.
+  std::function<void(const RgbdFrame&, const FrameRecord&, const FeatureList& detections)> camera;
+};
+
 /// Stage 2 of the closed loop where an estimator runs: the onboard sensors fire on their own
 /// schedules (the IMU model at rates.imu_hz into Estimator::AddImu; at rates.camera_hz the
 /// render through the low-light camera and D435 depth models into the front end and the
@@ -49,8 +60,9 @@ class OnboardEstimation {
  public:
   /// Mounts the sensors on `plant` (which must outlive this) and starts the estimator from the
   /// plant's present truth. The estimator runs with `scenario.estimator`, its extrinsics
-  /// replaced by the vehicle model's camera and IMU mounting (config()).
-  OnboardEstimation(const Scenario& scenario, Plant& plant);
+  /// replaced by the vehicle model's camera and IMU mounting (config()). `taps` see every
+  /// sample.
+  OnboardEstimation(const Scenario& scenario, Plant& plant, SensorTaps taps = {});
 
   /// The estimator's configuration as it runs.
   const EstimatorConfig& config() const { return config_; }
@@ -90,6 +102,7 @@ class OnboardEstimation {
   Schedule camera_schedule_;
   TrackAudit track_audit_;
   std::vector<FrameRecord> frames_;
+  SensorTaps taps_;
   FrameObserver frame_observer_;
   DepthObserver depth_observer_;
 };
