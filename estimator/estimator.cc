@@ -5,6 +5,7 @@
 #include <string>
 
 #include "estimator/core/so3.h"
+#include "estimator/filter/bearing.h"
 
 namespace dve {
 namespace {
@@ -189,6 +190,22 @@ EstimatorUpdateReport Estimator::AddFeatures(TimeNs t, const FeatureList& featur
 EstimatorStatus Estimator::status() const {
   if (!ekf_.initialized()) return EstimatorStatus::kUninitialized;
   return ekf_.divergence().diverged ? EstimatorStatus::kDiverged : EstimatorStatus::kTracking;
+}
+
+TrackedFeatureList Estimator::TrackedFeatures() const {
+  TrackedFeatureList out;
+  if (!ekf_.initialized()) return out;
+  for (const filter::FeatureSlot& slot : ekf_.state().slots) {
+    if (!slot.active) continue;
+    TrackedFeature f;
+    f.id = slot.id;
+    f.bearing_C = filter::BearingVector(slot.x[0], slot.x[1]);
+    f.depth_m = f.bearing_C.z() / slot.x[2];
+    f.modality = slot.modality;
+    f.age_frames = slot.age_frames;
+    out.push_back(f);
+  }
+  return out;
 }
 
 StateEstimate Estimator::Estimate() const {

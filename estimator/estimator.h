@@ -11,6 +11,7 @@
 #include "estimator/filter/frame_report.h"
 #include "estimator/filter/robocentric_ekf.h"
 #include "estimator/front_end.h"
+#include "estimator/tracked_feature.h"
 
 /// The estimator of the paper behind one small interface: IMU samples and RGB-D frames in,
 /// the pose of the body B in the world W with its covariance out.
@@ -52,6 +53,8 @@ class Estimator {
   /// X_WB, v_WB_W, biases and the 15x15 covariance (estimate.h order) at the filter's time.
   StateEstimate Estimate() const;
   EstimatorStatus status() const;
+  /// The features the filter tracks now, in slot order (empty before the start).
+  TrackedFeatureList TrackedFeatures() const;
   /// When and why the filter diverged (diverged == false otherwise).
   const filter::Divergence& divergence() const { return ekf_.divergence(); }
   const filter::RobocentricEkf& filter() const { return ekf_; }

@@ -5,6 +5,7 @@ add_library(dve_features
   visual_score.cc
   depth_hole_fill.cc
   depth_score.cc
+  keypoint_depth.cc
   keypoint_selection.cc
   brand_pattern.cc
   brand_descriptor.cc

@@ -14,7 +14,9 @@ BrandExtractor::BrandExtractor(const BrandConfig& config, const BrandPattern& pa
     : config_(config), pattern_(pattern) {
   config_.Validate();
   cos_normal_angle_ = std::cos(config_.normal_angle_deg * M_PI / 180.0);
-  patch_test_ = config_.visual_test == "patch_mean_dark_noise";
+  patch_test_ = config_.visual_test != "pixel";
+  dark_noise_dn_ = config_.visual_test == "patch_mean_dark_noise" ? config_.dark_noise_intensity
+                                                                  : 0.0;
 }
 
 void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
@@ -55,7 +57,7 @@ inline double BrandExtractor::PatchIntensity(int u, int v) const {
   const int sum = integral_.at<int>(v1, u1) - integral_.at<int>(v0, u1) -
                   integral_.at<int>(v1, u0) + integral_.at<int>(v0, u0);
   const double mean = static_cast<double>(sum) / ((u1 - u0) * (v1 - v0));
-  return std::max(0.0, mean - config_.dark_noise_intensity);
+  return std::max(0.0, mean - dark_noise_dn_);
 }
 
 inline bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,

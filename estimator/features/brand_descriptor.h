@@ -14,7 +14,9 @@
 /// eq. 4. For each of the 256 pattern pairs (p1, p2), rotated by the keypoint orientation and
 /// scaled by the keypoint depth:
 ///  - visual bit (eq. 4): max(0, mean9x9(p1) - I_DN) < max(0, mean9x9(p2) - I_DN); with
-///    visual_test "pixel" the original comparison I(p1) < I(p2) (eq. 3);
+///    visual_test "pixel" the comparison I(p1) < I(p2) as the paper writes eq. 3, with
+///    "patch_mean" eq. 3 on the 9x9 means (box sums, as BRAND smooths before its tests), so
+///    that eq. 4's I_DN clip can be judged on its own;
 ///  - depth bit (BRAND): n1 . n2 <= cos(45 deg) and (P1 - P2) . (n1 - n2) < 0, with P the 3D
 ///    points in C and n unit normals pointing toward the camera; 0 wherever depth or a normal is
 ///    missing;
@@ -84,7 +86,8 @@ class BrandExtractor {
   BrandConfig config_;
   BrandPattern pattern_;
   double cos_normal_angle_ = 0.0;
-  bool patch_test_ = true;
+  bool patch_test_ = true;     ///< 9x9 means rather than single pixels
+  double dark_noise_dn_ = 0.0; ///< subtracted from the means: I_DN for eq. 4, else 0
   cv::Mat gray_;
   cv::Mat depth_;
   cv::Mat integral_;        ///< CV_32SC1, (rows+1) x (cols+1)

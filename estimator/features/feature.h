@@ -38,6 +38,9 @@ struct Feature {
   double score = 0.0;                 ///< combined score C_s at the keypoint, in [0, s_sat]
   FeatureModality modality = FeatureModality::kVisual;
   double depth_m = 0.0;               ///< registered depth at the keypoint [m]; 0 = none
+  /// How far the depth behind it reaches at an occluding edge [m]; 0 off edges, and always 0
+  /// with features.depth.keypoint_depth "pixel" (keypoint_depth.h).
+  double depth_edge_step_m = 0.0;
   Descriptor256 descriptor;           ///< modified BRAND descriptor
   double angle_rad = 0.0;             ///< the descriptor's orientation, image axes [rad]
   DepthTemplate depth_template{};     ///< depth shape around the keypoint (see above) [m]

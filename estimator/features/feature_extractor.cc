@@ -63,11 +63,7 @@ FeatureList FeatureExtractor::Extract(const RgbdFrame& frame, FrontEndReport* re
     f.uv_px = Eigen::Vector2d(k.u, k.v);
     f.score = k.score;
     f.modality = k.modality;
-    const BrandResult brand = brand_.Describe(f.uv_px);
-    f.depth_m = brand.depth_m;
-    f.descriptor = brand.descriptor;
-    f.angle_rad = brand.angle_rad;
-    f.depth_template = TemplateAt(f.uv_px);
+    Describe(brand_.Describe(f.uv_px), f);
     features.push_back(f);
   }
   if (report != nullptr) {
@@ -89,21 +85,37 @@ FeatureList FeatureExtractor::Extract(const RgbdFrame& frame, FrontEndReport* re
 }
 
 FeatureList FeatureExtractor::DescribeAt(const RgbdFrame& frame,
-                                         const std::vector<Eigen::Vector2d>& uv_px) {
+                                         const std::vector<Eigen::Vector2d>& uv_px,
+                                         std::optional<double> angle_rad) {
   PrepareFrame(frame);
   FeatureList features;
   features.reserve(uv_px.size());
   for (const Eigen::Vector2d& uv : uv_px) {
     Feature f;
     f.uv_px = uv;
-    const BrandResult brand = brand_.Describe(uv);
-    f.depth_m = brand.depth_m;
-    f.descriptor = brand.descriptor;
-    f.angle_rad = brand.angle_rad;
-    f.depth_template = TemplateAt(f.uv_px);
+    Describe(angle_rad ? brand_.DescribeOriented(uv, *angle_rad) : brand_.Describe(uv), f);
     features.push_back(f);
   }
   return features;
+}
+
+KeypointDepth FeatureExtractor::DepthAt(const Eigen::Vector2d& uv_px) const {
+  const int u = static_cast<int>(std::lround(uv_px.x()));
+  const int v = static_cast<int>(std::lround(uv_px.y()));
+  const DepthScoreConfig& dc = config_.depth;
+  if (dc.keypoint_depth == "foreground") {
+    return ForegroundDepth(brand_.depth(), u, v, dc.keypoint_depth_radius_px, dc.stereo());
+  }
+  return PixelDepth(brand_.depth(), u, v);
+}
+
+void FeatureExtractor::Describe(const BrandResult& brand, Feature& f) const {
+  const KeypointDepth depth = DepthAt(f.uv_px);
+  f.depth_m = depth.depth_m;
+  f.depth_edge_step_m = depth.edge_step_m;
+  f.descriptor = brand.descriptor;
+  f.angle_rad = brand.angle_rad;
+  f.depth_template = TemplateAt(f.uv_px);
 }
 
 DepthTemplate FeatureExtractor::TemplateAt(const Eigen::Vector2d& uv_px) const {
@@ -117,9 +129,10 @@ DepthTemplate FeatureExtractor::TemplateAt(const Eigen::Vector2d& uv_px) const {
   };
   DepthTemplate out;
   out.fill(std::numeric_limits<float>::quiet_NaN());
-  // The reference depth: the keypoint's, or where the D435 dropped it (depth features sit on
-  // edges, where it often does), the nearest of its 8 neighbours.
-  float reference = at(u, v);
+  // The reference depth: the keypoint's (DepthAt). With the pixel reading, where the D435
+  // dropped it (depth features sit on edges, where it often does), the first valid one of its
+  // 8 neighbours in raster order.
+  float reference = static_cast<float>(DepthAt(uv_px).depth_m);
   for (int k = 0; k < 9 && !(reference > 0.0f); ++k) {
     if (k != 4) reference = at(u + k % 3 - 1, v + k / 3 - 1);
   }
@@ -238,12 +251,7 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
   if (std::isfinite(runner_up) && !(best.cost < mc.search_ratio * runner_up)) return std::nullopt;
   Feature match;
   match.uv_px = best.uv;
-  const BrandResult brand =
-      by_descriptor ? best.brand : brand_.DescribeOriented(best.uv, query.angle_rad);
-  match.depth_m = brand.depth_m;
-  match.descriptor = brand.descriptor;
-  match.angle_rad = brand.angle_rad;
-  match.depth_template = TemplateAt(best.uv);
+  Describe(by_descriptor ? best.brand : brand_.DescribeOriented(best.uv, query.angle_rad), match);
   return match;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "estimator/core/measurements.h"
@@ -9,6 +10,7 @@
 #include "estimator/features/feature.h"
 #include "estimator/features/feature_search.h"
 #include "estimator/features/features_config.h"
+#include "estimator/features/keypoint_depth.h"
 #include "estimator/features/keypoint_selection.h"
 #include "estimator/features/visual_score.h"
 
@@ -37,8 +39,10 @@ class FeatureExtractor : public FeatureSearch {
                       bool keep_maps = false);
 
   /// Describes given pixel positions of a frame (no detection): evaluation at known
-  /// correspondences. Modality and score are left at their defaults.
-  FeatureList DescribeAt(const RgbdFrame& frame, const std::vector<Eigen::Vector2d>& uv_px);
+  /// correspondences. Modality and score are left at their defaults. With `angle_rad` every
+  /// descriptor is oriented at it (image axes [rad]) instead of its measured orientation.
+  FeatureList DescribeAt(const RgbdFrame& frame, const std::vector<Eigen::Vector2d>& uv_px,
+                         std::optional<double> angle_rad = std::nullopt);
 
   /// Guided matching in the frame of the last Extract or DescribeAt: the window's pixels on a
   /// grid of match.search_grid_step_px, then the 1-px neighbours of the best. The cost is the
@@ -72,6 +76,10 @@ class FeatureExtractor : public FeatureSearch {
     double cost;  ///< Hamming distance [bits] or template difference [m]
     BrandResult brand;
   };
+  /// The depth of a keypoint or match at a pixel (DepthScoreConfig::keypoint_depth).
+  KeypointDepth DepthAt(const Eigen::Vector2d& uv_px) const;
+  /// Describes a keypoint or match: descriptor, orientation, depth and depth template.
+  void Describe(const BrandResult& brand, Feature& f) const;
   /// The depth template at a pixel (feature.h).
   DepthTemplate TemplateAt(const Eigen::Vector2d& uv_px) const;
   /// What the D435's noise adds to a template difference at a pixel's depth [m]

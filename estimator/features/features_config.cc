@@ -25,6 +25,8 @@ void DepthScoreConfig::Validate() const {
   RequireInRange("nms_radius_px", nms_radius_px, 1, 50);
   RequireInRange("min_gradient_angle_deg", min_gradient_angle_deg, 0.0, 90.0);
   RequireInRange("max_gradient_angle_deg", max_gradient_angle_deg, min_gradient_angle_deg, 90.0);
+  RequireOneOf("keypoint_depth", keypoint_depth, {"pixel", "foreground"});
+  RequireInRange("keypoint_depth_radius_px", keypoint_depth_radius_px, 1, 7);
 }
 
 void SelectionConfig::Validate() const {
@@ -38,7 +40,7 @@ void SelectionConfig::Validate() const {
 }
 
 void BrandConfig::Validate() const {
-  RequireOneOf("visual_test", visual_test, {"patch_mean_dark_noise", "pixel"});
+  RequireOneOf("visual_test", visual_test, {"patch_mean_dark_noise", "patch_mean", "pixel"});
   RequireInRange("patch_half_size_px", patch_half_size_px, 0, 20);
   RequireInRange("dark_noise_intensity", dark_noise_intensity, 0.0, 255.0);
   RequireInRange("normal_angle_deg", normal_angle_deg, 0.0, 180.0);
@@ -60,8 +62,6 @@ double BrandConfig::PatternScale(double depth_m) const {
 }
 
 void MatchConfig::Validate() const {
-  RequireInRange("max_distance", max_distance, 0, 256);
-  RequireInRange("ratio", ratio, 0.01, 1.0);
   RequireInRange("search_grid_step_px", search_grid_step_px, 1, 8);
   RequireInRange("search_ratio", search_ratio, 0.01, 1.0);
   RequireAtLeast("search_exclusion_px", search_exclusion_px, 0.0);

@@ -55,6 +55,12 @@ struct DepthScoreConfig {
   int nms_radius_px = 2;            ///< a keypoint is the maximum of its (2r+1)^2 window
   double min_gradient_angle_deg = 30.0;  ///< gradient direction folded into [0, 90] deg ...
   double max_gradient_angle_deg = 60.0;  ///< ... must lie in [min, max]: corners, not edges
+  /// The depth a keypoint and its matches get (keypoint_depth.h), also the reference of its
+  /// depth template: "pixel", the registered depth at its pixel, or where that is missing the
+  /// template's first valid neighbour (the paper's reading); "foreground", the median of the
+  /// nearest cluster in a (2 keypoint_depth_radius_px + 1)^2 window, with the edge step behind it.
+  std::string keypoint_depth = "pixel";
+  int keypoint_depth_radius_px = 2;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -67,6 +73,8 @@ struct DepthScoreConfig {
     a.Field("nms_radius_px", nms_radius_px);
     a.Field("min_gradient_angle_deg", min_gradient_angle_deg);
     a.Field("max_gradient_angle_deg", max_gradient_angle_deg);
+    a.Field("keypoint_depth", keypoint_depth);
+    a.Field("keypoint_depth_radius_px", keypoint_depth_radius_px);
   }
   void Validate() const;
 
@@ -109,7 +117,8 @@ struct SelectionConfig {
 /// The BRAND descriptor with the paper's modified visual test (eq. 4).
 struct BrandConfig {
   /// "patch_mean_dark_noise": eq. 4, 9x9 means minus I_DN clipped at 0 (the paper's);
-  /// "pixel": eq. 3, the direct intensity comparison of original BRAND as the paper states it.
+  /// "pixel": eq. 3, the direct intensity comparison of original BRAND as the paper states it;
+  /// "patch_mean": eq. 3 on the 9x9 means (BRAND smooths the image before its tests).
   std::string visual_test = "patch_mean_dark_noise";
   int patch_half_size_px = 4;         ///< 4 gives the paper's 9x9 patches
   double dark_noise_intensity = 3.0;  ///< I_DN [DN, 8 bit]; measure it on dark frames (README)
@@ -152,12 +161,9 @@ struct BrandConfig {
   double PatternScale(double depth_m) const;
 };
 
-/// Hamming matching.
+/// Guided matching of tracked features (feature_search.h). Matching two detected sets
+/// (MatchFeatures, `dve eval-features`) has its own settings (DescriptorMatchConfig).
 struct MatchConfig {
-  int max_distance = 80;  ///< largest accepted Hamming distance [bits of 256]
-  /// Lowe-style ratio: accept only if best < ratio * second best; 1 turns the test off.
-  double ratio = 1.0;
-  bool cross_check = true;  ///< keep only mutual nearest neighbours (as BRAND's own matcher)
   /// Guided matching (feature_search.h) describes the window's pixels on a grid of this step,
   /// then the 1-px neighbours of the best one [px]. 1 describes every pixel.
   int search_grid_step_px = 2;
@@ -180,9 +186,6 @@ struct MatchConfig {
 
   template <class Archive>
   void Serialize(Archive& a) {
-    a.Field("max_distance", max_distance);
-    a.Field("ratio", ratio);
-    a.Field("cross_check", cross_check);
     a.Field("search_grid_step_px", search_grid_step_px);
     a.Field("search_ratio", search_ratio);
     a.Field("search_exclusion_px", search_exclusion_px);

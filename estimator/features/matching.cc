@@ -6,9 +6,9 @@
 
 namespace dve {
 
-std::vector<FeatureMatch> MatchFeatures(const FeatureList& query, const FeatureList& train,
-                                        const MatchConfig& config,
-                                        const std::vector<std::optional<SearchWindow>>& windows) {
+std::vector<FeatureMatch> MatchFeatures(
+    const FeatureList& query, const FeatureList& train, const DescriptorMatchConfig& config,
+    const std::vector<std::optional<SearchWindow>>& windows) {
   DVE_DEMAND(windows.empty() || windows.size() == query.size());
   constexpr int kNone = std::numeric_limits<int>::max();
   std::vector<FeatureMatch> candidates;

@@ -6,11 +6,19 @@
 #include <vector>
 
 #include "estimator/features/feature.h"
-#include "estimator/features/features_config.h"
 
-/// Hamming matching of descriptors, optionally restricted per query to a search window (the
-/// filter passes the window its prediction and covariance give).
+/// Hamming matching of two sets of described features, optionally restricted per query to a
+/// search window. The loop's filter does not use it (it matches by guided search,
+/// feature_search.h); `dve eval-features` scores descriptors with it.
 namespace dve {
+
+/// How MatchFeatures accepts a nearest neighbour.
+struct DescriptorMatchConfig {
+  int max_distance = 80;  ///< largest accepted Hamming distance [bits of 256]
+  /// Lowe-style ratio: accept only if best < ratio * second best; 1 turns the test off.
+  double ratio = 1.0;
+  bool cross_check = true;  ///< keep only mutual nearest neighbours (as BRAND's own matcher)
+};
 
 /// Axis-aligned window in the image of the train features [px]: |u - centre.x| <= half.x and
 /// |v - centre.y| <= half.y.
@@ -35,8 +43,8 @@ struct FeatureMatch {
 /// distance is at most max_distance, passes the ratio test against the second nearest and, with
 /// cross_check, when the query is also the train feature's nearest query. `windows`, if given,
 /// has one entry per query. Returned in query order.
-std::vector<FeatureMatch> MatchFeatures(const FeatureList& query, const FeatureList& train,
-                                        const MatchConfig& config,
-                                        const std::vector<std::optional<SearchWindow>>& windows = {});
+std::vector<FeatureMatch> MatchFeatures(
+    const FeatureList& query, const FeatureList& train, const DescriptorMatchConfig& config,
+    const std::vector<std::optional<SearchWindow>>& windows = {});
 
 }  // namespace dve

@@ -28,6 +28,7 @@ void FilterExtrinsicsConfig::Validate() const {
 void FilterFeatureConfig::Validate() const {
   RequireInRange("max_features", max_features, 1, 100);
   RequirePositive("pixel_noise_px", pixel_noise_px);
+  RequirePositive("depth_pixel_noise_px", depth_pixel_noise_px);
   RequirePositive("search_sigma", search_sigma);
   RequireAtLeast("search_min_radius_px", search_min_radius_px, 0.0);
   RequireAtLeast("search_max_radius_px", search_max_radius_px, search_min_radius_px);
@@ -55,6 +56,7 @@ void FilterDepthConfig::Validate() const {
   RequireAtLeast("median_max_relative_sigma", median_max_relative_sigma, 0.0);
   RequireAtLeast("update_extra_sigma_m", update_extra_sigma_m, 0.0);
   RequirePositive("update_gate_chi2", update_gate_chi2);
+  RequireAtLeast("edge_sigma_fraction", edge_sigma_fraction, 0.0);
 }
 
 void FilterInitConfig::Validate() const {

@@ -4,6 +4,7 @@
 
 #include "estimator/core/config.h"
 #include "estimator/core/stereo_depth.h"
+#include "estimator/features/feature.h"
 
 /// Configuration of the robot-centric EKF (estimator/filter). Plain structs with defaults,
 /// Serialize and Validate (estimator/core/config.h); the YAML archives of sim/scenario read
@@ -54,7 +55,10 @@ struct FilterExtrinsicsConfig {
 /// Landmarks in the state and how they are matched and initialised.
 struct FilterFeatureConfig {
   int max_features = 25;               ///< feature slots in the state (ROVIO's default)
-  double pixel_noise_px = 1.0;         ///< reprojection noise sigma per axis [px]
+  double pixel_noise_px = 1.0;         ///< reprojection noise sigma per axis [px] ...
+  /// ... of features of the visual and multimodal modality, and this one of depth features
+  /// (tracked by their depth shape with track_depth_by_shape) [px].
+  double depth_pixel_noise_px = 1.0;
   /// Search window: detections within this many sigmas of the predicted pixel (Mahalanobis
   /// distance in the predicted pixel covariance) ...
   double search_sigma = 4.0;
@@ -82,6 +86,7 @@ struct FilterFeatureConfig {
   void Serialize(Archive& a) {
     a.Field("max_features", max_features);
     a.Field("pixel_noise_px", pixel_noise_px);
+    a.Field("depth_pixel_noise_px", depth_pixel_noise_px);
     a.Field("track_depth_by_shape", track_depth_by_shape);
     a.Field("keep_first_descriptor", keep_first_descriptor);
     a.Field("search_sigma", search_sigma);
@@ -97,6 +102,12 @@ struct FilterFeatureConfig {
     a.Field("inverse_depth_random_walk", inverse_depth_random_walk);
   }
   void Validate() const;
+
+  /// Pixel noise variance of a feature of modality `m` [px^2].
+  double PixelVariance(FeatureModality m) const {
+    const double sigma = m == FeatureModality::kDepth ? depth_pixel_noise_px : pixel_noise_px;
+    return sigma * sigma;
+  }
 };
 
 /// Inverse-depth initialisation: from the registered D435 depth where it is valid, otherwise
@@ -122,12 +133,21 @@ struct FilterDepthConfig {
   bool update = true;
   double update_extra_sigma_m = 0.01;  ///< added to the D435 sigma: registration, edges [m]
   double update_gate_chi2 = 6.63;      ///< chi-square, 1 DoF, 99 %
+  /// A new feature's sigma_rho also includes update_extra_sigma_m (mapped to rho), as the
+  /// depth update's noise does; false: the D435's alone (as before).
+  bool init_includes_extra_sigma = false;
+  /// At an occluding edge (Feature::depth_edge_step_m > 0, with features.depth.keypoint_depth
+  /// "foreground") this fraction of the edge step is added to the depth sigma of the
+  /// initialisation and of the depth update [1]: the keypoint may belong to either surface.
+  double edge_sigma_fraction = 0.25;
 
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("update", update);
     a.Field("update_extra_sigma_m", update_extra_sigma_m);
     a.Field("update_gate_chi2", update_gate_chi2);
+    a.Field("init_includes_extra_sigma", init_includes_extra_sigma);
+    a.Field("edge_sigma_fraction", edge_sigma_fraction);
     a.Field("min_depth_m", min_depth_m);
     a.Field("max_depth_m", max_depth_m);
     a.Field("subpixel_px", subpixel_px);
@@ -141,6 +161,14 @@ struct FilterDepthConfig {
 
   /// The stereo pair these keys describe (filled from sensors.depth unless a scenario sets them).
   StereoDepthSpec stereo() const { return {focal_px, baseline_m, subpixel_px}; }
+  /// What a measured depth's sigma has beyond the D435's z^2 s / (f B) [m], at an edge step
+  /// behind it of edge_step_m [m]: in the depth update (update_extra_sigma_m and the edge), or
+  /// at a feature's initialisation (the edge, and update_extra_sigma_m only with
+  /// init_includes_extra_sigma).
+  double ExtraDepthSigma(double edge_step_m, bool at_initialisation) const {
+    const bool with_extra = !at_initialisation || init_includes_extra_sigma;
+    return (with_extra ? update_extra_sigma_m : 0.0) + edge_sigma_fraction * edge_step_m;
+  }
 };
 
 /// Start from a static period: the mean specific force gives roll and pitch, the mean rate the

@@ -53,6 +53,7 @@ struct FeatureSlot {
   FeatureModality modality = FeatureModality::kVisual;  ///< modality at initialisation
   bool depth_initialised = false;  ///< rho came from a depth measurement, not the prior
   int misses = 0;                  ///< frames in a row without a used match
+  int age_frames = 0;              ///< camera frames since initialisation (0 in that frame)
   std::int64_t id = -1;            ///< unique over the run, for logs
 };
 

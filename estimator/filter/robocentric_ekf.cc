@@ -77,7 +77,6 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   }
 
   const FilterFeatureConfig& fc = config_.features;
-  const double pixel_var = fc.pixel_noise_px * fc.pixel_noise_px;
   std::vector<bool> taken(detections.size(), false);
   double chi2_sum = 0.0;
   int matched_total = 0;
@@ -85,6 +84,8 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   for (int i = 0; i < state_.max_features(); ++i) {
     FeatureSlot& slot = state_.slots[i];
     if (!slot.active) continue;
+    ++slot.age_frames;
+    const double pixel_var = fc.PixelVariance(slot.modality);
     const FeaturePrediction prediction = PredictFeature(state_, i, intrinsics, pixel_var);
     if (!prediction.valid || !InsideImage(prediction.uv_px, intrinsics, fc.image_margin_px)) {
       DropSlot(i);
@@ -131,7 +132,7 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
     }
     ++report.used[modality];
     chi2_sum += chi2;
-    UpdateDepth(i, match->depth_m, report);
+    UpdateDepth(i, *match, report);
     slot.misses = 0;
     if (!fc.keep_first_descriptor) {
       slot.descriptor = match->descriptor;
@@ -161,13 +162,15 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   return report;
 }
 
-void RobocentricEkf::UpdateDepth(int slot_index, double depth_m, FrameReport& report) {
+void RobocentricEkf::UpdateDepth(int slot_index, const Feature& match, FrameReport& report) {
   const FilterDepthConfig& dc = config_.depth;
+  const double depth_m = match.depth_m;
   if (!dc.update || !(depth_m >= dc.min_depth_m && depth_m <= dc.max_depth_m)) return;
   const DepthPrediction prediction = PredictDepth(state_.slots[slot_index]);
   if (!(prediction.z_m > 0.0)) return;
   // D435 sigma_z at the measured depth.
-  const double sigma = dc.stereo().DepthSigma(depth_m) + dc.update_extra_sigma_m;
+  const double sigma = dc.stereo().DepthSigma(depth_m) +
+                       dc.ExtraDepthSigma(match.depth_edge_step_m, false);
   const double chi2 =
       ApplySlotScalarUpdate(slot_index, prediction.d_feature, depth_m - prediction.z_m,
                             sigma * sigma, dc.update_gate_chi2, state_, update_workspace_);
@@ -221,7 +224,6 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
     }
   }
   const double min_d2 = fc.min_spacing_px * fc.min_spacing_px;
-  const double pixel_var = fc.pixel_noise_px * fc.pixel_noise_px;
   std::size_t next_free = 0;
   for (const int j : order) {
     if (next_free == free_slots.size()) break;
@@ -240,9 +242,12 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
     const bool has_depth = d.depth_m >= dc.min_depth_m && d.depth_m <= dc.max_depth_m;
     double rho, rho_sigma;
     if (has_depth) {
-      // rho = 1 / distance = mu_z / z, and the D435's 1/z noise is the same at every depth.
+      // rho = 1 / distance = mu_z / z, and the D435's 1/z noise is the same at every depth;
+      // a further sigma_z adds sigma_z / z^2 to it.
       rho = mu_z / d.depth_m;
-      rho_sigma = mu_z * dc.stereo().InverseDepthSigma();
+      const double extra_sigma_z = dc.ExtraDepthSigma(d.depth_edge_step_m, true);
+      rho_sigma =
+          mu_z * (dc.stereo().InverseDepthSigma() + extra_sigma_z / (d.depth_m * d.depth_m));
     } else {
       rho = prior_rho;
       rho_sigma = prior_rho_sigma;
@@ -255,6 +260,7 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
     slot.modality = d.modality;
     slot.depth_initialised = has_depth;
     slot.misses = 0;
+    slot.age_frames = 0;
     slot.id = next_feature_id_++;
     // A new robot-centric feature is a function of this frame's measurement only, so it is
     // uncorrelated with the rest of the state.
@@ -262,7 +268,8 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
     Eigen::MatrixXd& P = state_.covariance;
     P.middleRows<3>(r).setZero();
     P.middleCols<3>(r).setZero();
-    P.block<2, 2>(r, r) = pixel_var * bearing.d_pixel * bearing.d_pixel.transpose();
+    P.block<2, 2>(r, r) =
+        fc.PixelVariance(d.modality) * bearing.d_pixel * bearing.d_pixel.transpose();
     P(r + 2, r + 2) = rho_sigma * rho_sigma;
     occupied.push_back(d.uv_px);
     ++report.initialised[d.modality];

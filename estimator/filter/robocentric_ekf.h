@@ -45,8 +45,9 @@ class RobocentricEkf {
 
  private:
   void DropSlot(int slot);
-  /// The depth update of a slot just updated with its pixel (filter_config.h, depth.update).
-  void UpdateDepth(int slot, double depth_m, FrameReport& report);
+  /// The depth update of a slot just updated with its pixel match (filter_config.h,
+  /// depth.update).
+  void UpdateDepth(int slot, const Feature& match, FrameReport& report);
   void AddNewFeatures(const FeatureList& detections, const std::vector<bool>& taken,
                       const CameraIntrinsics& intrinsics, FrameReport& report);
   void CheckHealth(TimeNs t, bool full);

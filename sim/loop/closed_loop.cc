@@ -254,7 +254,7 @@ void ClosedLoop::SenseAndEstimate() {
     record.update = estimate_feedback_->AddRgbd(frame, &front_end_s, &filter_s);
     record.mean_grey = sensors_->last_mean_grey();
     record.render_mean_grey = sensors_->last_render_mean_grey();
-    record.audit = track_audit_.Update(estimate_feedback_->estimator().filter().state().slots,
+    record.audit = track_audit_.Update(estimate_feedback_->estimator().TrackedFeatures(),
                                        frame.intrinsics, sensors_->last_true_depth(),
                                        sensors_->CameraPose());
     timing_.render_s += render_s;

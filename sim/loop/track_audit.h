@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "estimator/core/measurements.h"
-#include "estimator/filter/filter_state.h"
+#include "estimator/tracked_feature.h"
 
 namespace dve {
 
@@ -29,10 +29,10 @@ class TrackAudit {
  public:
   explicit TrackAudit(double off_threshold_px = 3.0) : off_threshold_px_(off_threshold_px) {}
 
-  /// `slots`: the filter's feature slots after this frame's update; `true_depth_m`: the
+  /// `tracked`: the estimator's features after this frame's update; `true_depth_m`: the
   /// render's planar depth (CV_32FC1, 0 where none); `X_WC`: the true pose of the optical
   /// frame C in W. Landmarks of features no longer tracked are forgotten.
-  TrackAuditStats Update(const std::vector<filter::FeatureSlot>& slots,
+  TrackAuditStats Update(const TrackedFeatureList& tracked,
                          const CameraIntrinsics& intrinsics, const cv::Mat& true_depth_m,
                          const Eigen::Isometry3d& X_WC);
 

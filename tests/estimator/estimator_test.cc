@@ -186,6 +186,81 @@ TEST(EstimatorTest, RgbdFramesGoThroughTheFrontEnd) {
               sigma_rho * sigma_rho, 1e-15);
 }
 
+TEST(EstimatorTest, PublishesItsTrackedFeatures) {
+  int calls = 0;
+  Estimator estimator(FilterConfig{}, std::make_unique<FixedFrontEnd>(&calls));
+  EXPECT_TRUE(estimator.TrackedFeatures().empty());  // not started
+  StateEstimate start;
+  start.covariance = NavMatrix::Identity() * 1e-4;
+  estimator.InitializeFromState(start);
+  RgbdFrame frame;
+  estimator.AddRgbd(frame);
+  TrackedFeatureList tracked = estimator.TrackedFeatures();
+  ASSERT_EQ(tracked.size(), 1u);
+  // The depth feature on the optical axis at 2 m, in the frame it was initialised.
+  EXPECT_EQ(tracked[0].id, 0);
+  EXPECT_NEAR((tracked[0].bearing_C - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(tracked[0].depth_m, 2.0);
+  EXPECT_EQ(tracked[0].modality, FeatureModality::kDepth);
+  EXPECT_EQ(tracked[0].age_frames, 0);
+  const std::optional<Eigen::Vector2d> uv = tracked[0].Pixel(frame.intrinsics);
+  ASSERT_TRUE(uv.has_value());
+  EXPECT_NEAR((*uv - Eigen::Vector2d(frame.intrinsics.cx, frame.intrinsics.cy)).norm(), 0.0,
+              1e-9);
+  // Matched again in the next frame: the same feature, one frame older.
+  frame.t = 100'000'000;
+  estimator.AddRgbd(frame);
+  tracked = estimator.TrackedFeatures();
+  ASSERT_EQ(tracked.size(), 1u);
+  EXPECT_EQ(tracked[0].id, 0);
+  EXPECT_EQ(tracked[0].age_frames, 1);
+}
+
+// The covariance block (alpha, beta, rho) of the one feature an estimator takes from
+// `feature` at t = 0, started at rest.
+Eigen::Matrix3d NewFeatureCovariance(const FilterConfig& config, const Feature& feature) {
+  Estimator estimator(config);
+  StateEstimate start;
+  start.covariance = NavMatrix::Identity() * 1e-4;
+  estimator.InitializeFromState(start);
+  estimator.AddFeatures(0, {feature}, CameraIntrinsics{});
+  EXPECT_EQ(estimator.filter().state().ActiveCount(), 1);
+  const int r = filter::FeatureIndex(0);
+  return estimator.filter().state().covariance.block<3, 3>(r, r);
+}
+
+TEST(EstimatorTest, InitialInverseDepthSigmaFollowsItsSettings) {
+  Feature f;
+  f.uv_px = {319.5, 239.5};  // on the optical axis: rho = 1 / z
+  f.depth_m = 2.0;
+  f.depth_edge_step_m = 1.0;  // an occluding edge 1 m behind it
+  const double stereo = 0.08 / (384.2 * 0.05);  // D435 sigma of 1/z
+  FilterConfig paper;
+  paper.depth.edge_sigma_fraction = 0.0;
+  EXPECT_NEAR(std::sqrt(NewFeatureCovariance(paper, f)(2, 2)), stereo, 1e-12);
+  // A quarter of the step in z, 0.25 m at 2 m, is 0.25 / 4 in 1/z.
+  FilterConfig edge;
+  edge.depth.edge_sigma_fraction = 0.25;
+  EXPECT_NEAR(std::sqrt(NewFeatureCovariance(edge, f)(2, 2)), stereo + 0.0625, 1e-12);
+  // With the depth update's extra sigma (1 cm in z) as well.
+  edge.depth.init_includes_extra_sigma = true;
+  EXPECT_NEAR(std::sqrt(NewFeatureCovariance(edge, f)(2, 2)), stereo + 0.0625 + 0.0025, 1e-12);
+}
+
+TEST(EstimatorTest, DepthFeaturesGetTheirOwnPixelNoise) {
+  Feature f;
+  f.uv_px = {319.5, 239.5};
+  FilterConfig config;
+  config.features.depth_pixel_noise_px = 2.0;
+  f.modality = FeatureModality::kVisual;
+  const double visual = NewFeatureCovariance(config, f)(0, 0);
+  f.modality = FeatureModality::kDepth;
+  const double depth = NewFeatureCovariance(config, f)(0, 0);
+  // On the axis d alpha / d u = 1 / fx: the bearing variance is (sigma / fx)^2.
+  EXPECT_NEAR(visual, std::pow(1.0 / 615.0, 2), 1e-15);
+  EXPECT_NEAR(depth, 4.0 * visual, 1e-15);
+}
+
 // An estimator started at rest with a small covariance that has taken one feature at
 // (100, 200) from a frame at t = 0.
 std::unique_ptr<Estimator> TrackingOneFeature(const FilterConfig& config) {

@@ -34,14 +34,38 @@ TEST(EvalFeaturesCommandTest, WritesTableCsvPlotAndScenario) {
   }
   const std::string csv = ReadFile(out + "/eval_features.csv");
   EXPECT_THAT(csv, HasSubstr("light_scale,method,frame_pairs,"));
-  // Two light levels x five methods, one pair each.
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5);
-  for (const char* method : {"orb", "brand_original", "brand_modified", "gamma_1", "gamma_0"}) {
+  // Two light levels x eight methods, one pair each.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 8);
+  for (const char* method : {"orb", "brand_original", "brand_box", "brand_modified",
+                             "brand_box_true_angle", "brand_modified_true_angle", "gamma_1",
+                             "gamma_0"}) {
     EXPECT_THAT(csv, HasSubstr(std::string(",") + method + ",1,"));
   }
   const std::string table = ReadFile(out + "/eval_features.md");
   EXPECT_THAT(table, HasSubstr("| 1 |"));
   EXPECT_THAT(table, HasSubstr("| 0 |"));
+  EXPECT_THAT(table, HasSubstr("within 80 bits, ratio 1, cross-checked"));
+}
+
+TEST(EvalFeaturesCommandTest, MatchingOptionsAreItsOwnAndChecked) {
+  const std::string scenario = WriteTemporaryFile("eval_room.yaml", "name: eval_room\n");
+  const std::string out = ::testing::TempDir() + "eval_features_match_out";
+  std::filesystem::remove_all(out);
+  const DveResult result =
+      RunDve("eval-features " + scenario + " --out " + out +
+             " --lights 1 --frames 2 --max-distance 40 --ratio 0.8 --no-cross-check");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(ReadFile(out + "/eval_features.md"),
+              HasSubstr("within 40 bits, ratio 0.8, not cross-checked"));
+  const DveResult bad = RunDve("eval-features " + scenario + " --ratio 0");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--ratio"));
+  // They are no scenario keys: the loop never matched with them.
+  const std::string old_key = WriteTemporaryFile(
+      "eval_old_key.yaml", "estimator:\n  features:\n    match:\n      ratio: 0.8\n");
+  const DveResult refused = RunDve("eval-features " + old_key);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.output, HasSubstr("estimator.features.match.ratio: unknown key"));
 }
 
 TEST(EvalFeaturesCommandTest, BadScenarioIsExitTwoWithItsError) {

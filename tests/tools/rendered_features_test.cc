@@ -87,7 +87,7 @@ TEST(RenderedFeaturesTest, DarkRoomConsecutiveFramesMatchWithHighPrecision) {
   ScoreTotals totals;
   for (int k = 0; k + 1 < 6; ++k) {
     totals.Add(ScorePair({&views[k].frame, views[k].X_WC}, {&views[k + 1].frame, views[k + 1].X_WC},
-                         features[k], features[k + 1], MatchConfig{}, 3.0));
+                         features[k], features[k + 1], DescriptorMatchConfig{}, 3.0));
   }
   // Enough matches for one wrong match to move the precision by at most 1/30.
   ASSERT_GE(totals.sum.matches, 30) << totals.sum.features_a << " features";

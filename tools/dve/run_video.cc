@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
-#include "estimator/filter/bearing.h"
 #include "sim/render/depth_image.h"
 
 namespace dve::cli {
@@ -77,13 +76,12 @@ void RunVideo::Add(const RgbdFrame& frame, const FeatureList& detections,
     cv::circle(left, Pixel(d.uv_px), 4, ModalityColour(d.modality), 1, cv::LINE_AA);
   }
   int tracked = 0;
-  for (const filter::FeatureSlot& slot : estimator.filter().state().slots) {
-    if (!slot.active) continue;
-    const filter::PixelPrediction p = filter::ProjectBearing(frame.intrinsics, slot.x[0], slot.x[1]);
-    if (!p.valid) continue;
+  for (const TrackedFeature& feature : estimator.TrackedFeatures()) {
+    const std::optional<Eigen::Vector2d> uv = feature.Pixel(frame.intrinsics);
+    if (!uv) continue;
     ++tracked;
     for (cv::Mat* view : {&left, &right}) {
-      cv::circle(*view, Pixel(p.uv_px), 3, ModalityColour(slot.modality), cv::FILLED, cv::LINE_AA);
+      cv::circle(*view, Pixel(*uv), 3, ModalityColour(feature.modality), cv::FILLED, cv::LINE_AA);
     }
   }
   char text[128];

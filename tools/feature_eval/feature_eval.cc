@@ -42,7 +42,8 @@ std::optional<Eigen::Vector2d> TransferPixel(const PosedFrame& a, const PosedFra
 }
 
 PairScore ScorePair(const PosedFrame& a, const PosedFrame& b, const FeatureList& features_a,
-                    const FeatureList& features_b, const MatchConfig& match, double tolerance_px) {
+                    const FeatureList& features_b, const DescriptorMatchConfig& match,
+                    double tolerance_px) {
   PairScore s;
   s.features_a = static_cast<int>(features_a.size());
   s.features_b = static_cast<int>(features_b.size());
@@ -79,6 +80,12 @@ void ScoreTotals::Add(const PairScore& s) {
 double ScoreTotals::Repeatability() const { return Ratio(sum.repeated, sum.transferable); }
 double ScoreTotals::Precision() const { return Ratio(sum.correct, sum.matches); }
 double ScoreTotals::Recall() const { return Ratio(sum.correct, sum.repeated); }
+
+double TrueGravityAngle(const Eigen::Isometry3d& X_WC) {
+  const Eigen::Vector3d down_C = X_WC.rotation().transpose() * -Eigen::Vector3d::UnitZ();
+  if (down_C.head<2>().norm() < 1e-9) return 0.0;
+  return std::atan2(down_C.y(), down_C.x());
+}
 
 FeatureList OrbFeatures(const RgbdFrame& frame, int nfeatures) {
   cv::Mat gray;

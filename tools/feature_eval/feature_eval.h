@@ -7,7 +7,7 @@
 
 #include "estimator/core/measurements.h"
 #include "estimator/features/feature.h"
-#include "estimator/features/features_config.h"
+#include "estimator/features/matching.h"
 
 /// Scoring a feature front end on pairs of rendered frames with known poses: where a pixel of
 /// one frame truly lands in the other (from its rendered depth and the two camera poses),
@@ -40,7 +40,8 @@ struct PairScore {
 /// Scores one pair: repeatability = repeated / transferable, precision = correct / matches,
 /// recall = correct / repeated (a correct match needs a repeated keypoint).
 PairScore ScorePair(const PosedFrame& a, const PosedFrame& b, const FeatureList& features_a,
-                    const FeatureList& features_b, const MatchConfig& match, double tolerance_px);
+                    const FeatureList& features_b, const DescriptorMatchConfig& match,
+                    double tolerance_px);
 
 /// Sums of several pair scores and the ratios over the sums (0 when the denominator is 0).
 struct ScoreTotals {
@@ -51,6 +52,12 @@ struct ScoreTotals {
   double Precision() const;
   double Recall() const;
 };
+
+/// The in-plane orientation of the image of a camera at pose X_WC that points along W's
+/// gravity (-z of W) [rad, image axes: x right, y down]; 0 when C looks straight up or down.
+/// Descriptors oriented by it in every frame rotate exactly with the true camera roll, so a
+/// descriptor can be judged apart from the estimate of its orientation.
+double TrueGravityAngle(const Eigen::Isometry3d& X_WC);
 
 /// OpenCV ORB (nfeatures keypoints, detectAndCompute) as Features: ORB's 256-bit string in the
 /// Descriptor256 layout (bit i = bit i % 8 of byte i / 8), modality visual, depth from the frame.

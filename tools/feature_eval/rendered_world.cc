@@ -12,7 +12,9 @@ RenderedView RenderedWorld::Render(const Eigen::Vector3d& p_WB, double yaw_rad,
   camera_->SetLighting(light);
   RenderedView view;
   view.frame = camera_->Render();
-  view.frame.color.convertTo(view.frame.color, CV_8UC3, camera_->light_level());
+  view.render_bgr = view.frame.color;
+  view.light_level = camera_->light_level();
+  view.frame.color.convertTo(view.frame.color, CV_8UC3, view.light_level);
   view.X_WC = camera_->X_WC();
   return view;
 }

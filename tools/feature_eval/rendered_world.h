@@ -16,6 +16,10 @@ struct RenderedView {
   /// Noise-free: the render times the light level, as MuJoCo would render it dimmed (up to
   /// rounding), and the true depth.
   RgbdFrame frame;
+  /// The render without the light level, and that level: what a camera model takes
+  /// (sim/sensors/low_light_camera.h).
+  cv::Mat render_bgr;
+  double light_level = 1.0;
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< true pose of the optical frame C
 };
 

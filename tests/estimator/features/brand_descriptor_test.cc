@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -106,6 +107,42 @@ TEST(BrandDescriptorTest, DarkNoiseBelowIdnGivesNoVisualBits) {
     original_bits += static_cast<int>(original.Describe(uv).visual_bits.count());
   }
   EXPECT_GT(original_bits, 1000);  // about half of 256 bits at each of ~130 points
+
+  // Box means of the same noise (eq. 3 on 9x9 means) still differ, and still give bits:
+  // the smoothing alone does not remove them, the I_DN clip does.
+  config.visual_test = "patch_mean";
+  BrandExtractor box(config);
+  box.SetFrame(gray, frame.depth, frame.intrinsics);
+  int box_bits = 0;
+  for (const Eigen::Vector2d& uv : GridPoints(40)) {
+    box_bits += static_cast<int>(box.Describe(uv).visual_bits.count());
+  }
+  EXPECT_GT(box_bits, 1000);
+}
+
+// Eq. 3 on 9x9 means is eq. 4 with I_DN = 0 (the means are never negative); with I_DN > 0 the
+// clip changes bits. Both orient the pattern alike (the orientation's own I_DN weights).
+TEST(BrandDescriptorTest, PatchMeanIsEquationFourWithoutTheDarkNoiseClip) {
+  const RgbdFrame frame = Scene(1.0);
+  const cv::Mat gray = ToGray(frame.color);
+  const auto extractor = [&](const std::string& test, double dark_noise_intensity) {
+    BrandConfig config;
+    config.visual_test = test;
+    config.dark_noise_intensity = dark_noise_intensity;
+    auto e = std::make_unique<BrandExtractor>(config);
+    e->SetFrame(gray, frame.depth, frame.intrinsics);
+    return e;
+  };
+  const auto box = extractor("patch_mean", 0.0), eq4 = extractor("patch_mean_dark_noise", 0.0);
+  const auto box_dark = extractor("patch_mean", 20.0);
+  const auto eq4_dark = extractor("patch_mean_dark_noise", 20.0);
+  int differs_with_dark_noise = 0;
+  for (const Eigen::Vector2d& uv : GridPoints(40)) {
+    EXPECT_EQ(box->Describe(uv).descriptor, eq4->Describe(uv).descriptor);
+    differs_with_dark_noise +=
+        box_dark->Describe(uv).descriptor != eq4_dark->Describe(uv).descriptor;
+  }
+  EXPECT_GT(differs_with_dark_noise, 0);
 }
 
 TEST(BrandDescriptorTest, SamePatchGivesDistanceZero) {
@@ -182,7 +219,7 @@ TEST(BrandDescriptorTest, ThirtyDegreeInPlaneRotationStillMatches) {
   ASSERT_GE(inside_a.size(), 40u);
   const FeatureList da = extractor.DescribeAt(a, inside_a);
   const FeatureList db = extractor.DescribeAt(b, inside_b);
-  MatchConfig match;
+  DescriptorMatchConfig match;
   match.max_distance = 256;
   int correct = 0;
   for (const FeatureMatch& m : MatchFeatures(da, db, match)) correct += m.query == m.train;

@@ -15,7 +15,7 @@ Feature At(double u, double v, const std::string& bits) {
 TEST(MatchFeaturesTest, NearestWithinMaxDistance) {
   const FeatureList query = {At(10, 10, "1111"), At(20, 20, "11110000")};
   const FeatureList train = {At(100, 100, "0111"), At(50, 50, "1111"), At(60, 60, "11111111")};
-  MatchConfig config;
+  DescriptorMatchConfig config;
   config.cross_check = false;
   config.max_distance = 4;
   const auto matches = MatchFeatures(query, train, config);
@@ -32,7 +32,7 @@ TEST(MatchFeaturesTest, NearestWithinMaxDistance) {
 TEST(MatchFeaturesTest, SearchWindowRestrictsCandidates) {
   const FeatureList query = {At(10, 10, "1111")};
   const FeatureList train = {At(50, 50, "1111"), At(200, 100, "0111")};
-  MatchConfig config;
+  DescriptorMatchConfig config;
   SearchWindow window;
   window.center_px = {195, 105};
   window.half_size_px = {10, 10};
@@ -49,7 +49,7 @@ TEST(MatchFeaturesTest, SearchWindowRestrictsCandidates) {
 TEST(MatchFeaturesTest, RatioTestRejectsAmbiguousMatches) {
   const FeatureList query = {At(0, 0, "11111111")};
   const FeatureList train = {At(0, 0, "01111111"), At(0, 0, "00111111")};
-  MatchConfig config;
+  DescriptorMatchConfig config;
   config.ratio = 0.6;  // best 1, second 2: 1 < 1.2 accepted
   EXPECT_EQ(MatchFeatures(query, train, config).size(), 1u);
   config.ratio = 0.5;  // 1 < 1.0 fails
@@ -59,7 +59,7 @@ TEST(MatchFeaturesTest, RatioTestRejectsAmbiguousMatches) {
 TEST(MatchFeaturesTest, CrossCheckKeepsMutualNearest) {
   const FeatureList query = {At(0, 0, "1111"), At(0, 0, "0111")};
   const FeatureList train = {At(0, 0, "0111")};
-  MatchConfig config;
+  DescriptorMatchConfig config;
   config.cross_check = false;
   EXPECT_EQ(MatchFeatures(query, train, config).size(), 2u);  // both pick the only train
   config.cross_check = true;

@@ -161,10 +161,12 @@ TEST(FilterConfigTest, SerializeNamesEveryFieldOnce) {
   std::vector<std::string> sorted = collector.keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
-  // gravity + imu_noise 4 + extrinsics 4 + features 12 + depth 7 + init 9 + health 4.
-  EXPECT_EQ(collector.keys.size(), 48u);
+  // gravity + imu_noise 4 + extrinsics 4 + features 16 + depth 13 + init 9 + health 4.
+  EXPECT_EQ(collector.keys.size(), 51u);
   EXPECT_THAT(collector.keys, ::testing::Contains("features.gate_chi2"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.median_max_relative_sigma"));
+  EXPECT_THAT(collector.keys, ::testing::Contains("depth.edge_sigma_fraction"));
+  EXPECT_THAT(collector.keys, ::testing::Contains("features.depth_pixel_noise_px"));
 }
 
 }  // namespace
