@@ -219,7 +219,8 @@ int RunEval(const EvalOptions& o) {
                                  {&views[k + 1].frame, views[k + 1].X_WC}, features[k],
                                  features[k + 1], o.match, o.tolerance_px));
       }
-      std::printf("light %-5g %-26s precision %.3f  recall %.3f  repeatability %.3f  (%d matches)\n",
+      std::printf("light %-5g %-26s precision %.3f  recall %.3f  repeatability %.3f  "
+                  "(%d matches)\n",
                   light, m.name.c_str(), row.totals.Precision(), row.totals.Recall(),
                   row.totals.Repeatability(), row.totals.sum.matches);
       rows.push_back(std::move(row));

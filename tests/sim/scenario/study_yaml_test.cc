@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -42,6 +43,22 @@ TEST(StudyYamlTest, TheShippedStudiesLoad) {
   EXPECT_EQ(darkness.sweep[0].values_yaml.size(), 5u);
   EXPECT_EQ(darkness.sweep[1].values_yaml.size(), 3u);
   EXPECT_EQ(darkness.set.size(), 2u);
+}
+
+// The estimator settings' studies (README "Estimator settings"): each loads with every cell's
+// scenario, over seeds 1-20 of the default scenario.
+TEST(StudyYamlTest, TheEstimatorSettingsStudiesLoad) {
+  int studies = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator("scenarios/studies/estimator_settings")) {
+    SCOPED_TRACE(entry.path().string());
+    const StudyConfig study = LoadStudyFile(entry.path().string());
+    EXPECT_EQ(study.scenarios,
+              std::vector<std::string>{"scenarios/rectangle_flight_lowlight.yaml"});
+    EXPECT_EQ(study.seeds.size(), 20u);
+    ++studies;
+  }
+  EXPECT_GE(studies, 2);
 }
 
 TEST(StudyYamlTest, SeedsAreAListOrARange) {
