@@ -63,7 +63,7 @@ void OnboardEstimation::SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summa
   record.update = feedback_.AddRgbd(frame, &front_end_s, &filter_s);
   record.mean_grey = sensors_.last_mean_grey();
   record.render_mean_grey = sensors_.last_render_mean_grey();
-  record.audit = track_audit_.Update(estimator().filter().state().slots, frame.intrinsics,
+  record.audit = track_audit_.Update(estimator().TrackedFeatures(), frame.intrinsics,
                                      sensors_.last_true_depth(), sensors_.CameraPose());
   timing.render_s += render_s;
   timing.sensors_s += models_s;
