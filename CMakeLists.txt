@@ -49,6 +49,7 @@ set(DVE_LIBRARY_FOLDERS
   sim/render
   sim/sensors
   sim/control
+  sim/world
   sim/loop
   sim/eval
   sim/mapping

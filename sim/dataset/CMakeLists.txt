@@ -11,7 +11,7 @@ target_include_directories(dve_dataset PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(dve_dataset SYSTEM PRIVATE /usr/include/pluginlib
   /usr/include/class_loader /usr/include/rcpputils /usr/include/rcutils
   /usr/include/ament_index_cpp)
-target_link_libraries(dve_dataset PUBLIC dve_run dve_loop dve_scenario
+target_link_libraries(dve_dataset PUBLIC dve_run dve_loop dve_scenario dve_world
   PRIVATE dve_output opencv_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json
           OpenSSL::Crypto rosbag_storage roscpp_serialization rostime cpp_common
           console_bridge boost_filesystem class_loader)

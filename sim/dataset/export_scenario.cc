@@ -17,6 +17,7 @@
 #include "sim/render/renderer.h"
 #include "sim/scenario/kalibr_calibration.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/world/room_generator.h"
 
 namespace dve::dataset {
 namespace {
@@ -124,7 +125,8 @@ ExportSummary ExportScenario(const Scenario& scenario, const ExportOptions& opti
   };
 
   cv::setNumThreads(1);  // determinism, as in a run
-  const std::unique_ptr<ClosedLoop> loop = ClosedLoop::ForScenario(scenario, nullptr, taps);
+  const Scenario generated = WithGeneratedRoom(scenario, dir.string());
+  const std::unique_ptr<ClosedLoop> loop = ClosedLoop::ForScenario(generated, nullptr, taps);
   const TimeNs end_ns = SecondsToNs(scenario.duration_s);
   TimeNs next_progress_ns = kNsPerSecond;
   while (loop->now_ns() < end_ns && !loop->stopped()) {
@@ -150,7 +152,12 @@ ExportSummary ExportScenario(const Scenario& scenario, const ExportOptions& opti
   imu.noise = rig.imu;
   imu.update_rate_hz = rig.imu_hz;
   WriteText(dir / kKalibrImuFile, KalibrImuYaml(imu));
-  WriteText(dir / kScenarioFile, ScenarioToYaml(ran));
+  Scenario recorded = ran;
+  if (scenario.world.generator.enabled) {  // the room as it will lie once the folder is renamed
+    recorded.world.model =
+        (std::filesystem::absolute(options.out) / kGeneratedRoomFile).lexically_normal().string();
+  }
+  WriteText(dir / kScenarioFile, ScenarioToYaml(recorded));
 
   nlohmann::ordered_json provenance;
   provenance["schema"] = "dve.dataset_export";

@@ -3,4 +3,5 @@
 add_library(dve_run run_outcome.cc run_result.cc run_output.cc run_scenario.cc)
 target_include_directories(dve_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_run PUBLIC dve_loop dve_eval dve_mapping dve_output dve_scenario
+                      dve_world
                       PRIVATE opencv_core nlohmann_json::nlohmann_json)

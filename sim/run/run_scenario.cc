@@ -15,6 +15,7 @@
 #include "sim/output/atomic_file.h"
 #include "sim/run/run_output.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/world/room_generator.h"
 
 namespace dve {
 namespace {
@@ -49,7 +50,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (options.out_dir.empty()) throw std::invalid_argument("RunScenario: no run directory");
   cv::setNumThreads(1);  // determinism: no OpenCV worker threads in a run
   RunRecorder recorder(options.out_dir);
-  const std::unique_ptr<ClosedLoop> loop = ClosedLoop::ForScenario(scenario, &recorder);
+  const std::unique_ptr<ClosedLoop> loop =
+      ClosedLoop::ForScenario(WithGeneratedRoom(scenario, options.out_dir), &recorder);
   recorder.WriteText("scenario.yaml", ScenarioToYaml(loop->scenario()));
   if (options.on_start) options.on_start(*loop);
   if (options.frame_observer) loop->ObserveFrames(options.frame_observer);

@@ -58,8 +58,48 @@ void LightingConfig::Validate() const {
   ValidateNested("onboard_light", onboard_light);
 }
 
+void UniformRange::Validate() const {
+  RequireFinite("min", min);
+  RequireFinite("max", max);
+  if (min > max) {
+    throw ConfigError("max", "must be >= min (" + FormatValue(min) + "), got " + FormatValue(max));
+  }
+}
+
+void UniformRange::Require(const std::string& key, double lowest, double highest) const {
+  RequireInRange(key + ".min", min, lowest, highest);
+  RequireInRange(key + ".max", max, lowest, highest);
+  ValidateNested(key, *this);
+}
+
+void CountRange::Validate() const {
+  if (min > max) {
+    throw ConfigError("max", "must be >= min (" + std::to_string(min) + "), got " +
+                                 std::to_string(max));
+  }
+}
+
+void CountRange::Require(const std::string& key, int lowest, int highest) const {
+  RequireInRange(key + ".min", min, lowest, highest);
+  RequireInRange(key + ".max", max, lowest, highest);
+  ValidateNested(key, *this);
+}
+
+void RoomGeneratorConfig::Validate() const {
+  length_m.Require("length_m", 2.0, 50.0);
+  width_m.Require("width_m", 2.0, 50.0);
+  height_m.Require("height_m", 2.0, 10.0);
+  furniture.Require("furniture", 0, 64);
+  // OpenGL's fixed-function pipeline draws 8 lights; the headlight and the onboard spot take two.
+  lights.Require("lights", 1, 6);
+  light_intensity.Require("light_intensity", 0.0, 10.0);
+  texture_contrast.Require("texture_contrast", 0.0, 1.0);
+  RequireInRange("path_clearance_m", path_clearance_m, 0.0, 5.0);
+}
+
 void WorldConfig::Validate() const {
-  RequireModelFile("model", model);
+  // A generated room is written per run; world.model then names it (or nothing yet).
+  if (!generator.enabled) RequireModelFile("model", model);
   RequireModelFile("vehicle", vehicle);
   for (std::size_t k = 0; k < props.size(); ++k) {
     RequireModelFile("props[" + std::to_string(k) + "]", props[k]);
@@ -67,6 +107,7 @@ void WorldConfig::Validate() const {
   for (int k = 0; k < 3; ++k) RequireFinite("start_p_WB", start_p_WB[k]);
   RequireInRange("start_yaw_deg", start_yaw_deg, -360.0, 360.0);
   ValidateNested("lighting", lighting);
+  ValidateNested("generator", generator);
 }
 
 void RenderConfig::Validate() const {
@@ -84,6 +125,10 @@ void RenderConfig::Validate() const {
 }
 
 std::vector<std::string> WorldModelFiles(const WorldConfig& world) {
+  if (world.generator.enabled) {
+    throw ConfigError("world.generator", "the room is generated into a run or export folder; "
+                                         "this command does not write one");
+  }
   std::vector<std::string> files{ResolveRepositoryPath(world.model)};
   for (const std::string& prop : world.props) files.push_back(ResolveRepositoryPath(prop));
   files.push_back(ResolveRepositoryPath(world.vehicle));

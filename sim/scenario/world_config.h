@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,76 @@ struct LightingConfig {
   void Validate() const;
 };
 
+/// A closed interval a generator draws uniformly from.
+struct UniformRange {
+  double min = 0.0;
+  double max = 0.0;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("min", min);
+    a.Field("max", max);
+  }
+  void Validate() const;  ///< min <= max, both finite
+  /// Validates as `key`, and both ends within [lowest, highest].
+  void Require(const std::string& key, double lowest, double highest) const;
+};
+
+/// A closed interval of counts a generator draws uniformly from.
+struct CountRange {
+  int min = 0;
+  int max = 0;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("min", min);
+    a.Field("max", max);
+  }
+  void Validate() const;  ///< min <= max
+  /// Validates as `key`, and both ends within [lowest, highest].
+  void Require(const std::string& key, int lowest, int highest) const;
+};
+
+/// A dark room drawn from its own seed (sim/world/room_generator.h): an axis-aligned box
+/// centred on the path the scenario follows, furniture (boxes, crates, tables, shelves) kept
+/// clear of the walls, of each other and of that path, procedural wall and floor textures and
+/// ceiling lights named light_1, light_2, ... (world.lighting.lights scales them by name).
+/// When enabled it replaces world.model.
+struct RoomGeneratorConfig {
+  bool enabled = false;
+  /// The room's seed, apart from the run's: a noise study over seeds stays in one room, and a
+  /// sweep over this key visits rooms.
+  std::uint64_t seed = 1;
+  /// Inner extent along x_W [m]; at least 6.2 m holds the paper's 4.8 m rectangle.
+  UniformRange length_m{6.5, 9.0};
+  UniformRange width_m{4.5, 7.0};   ///< inner extent along y_W [m]
+  UniformRange height_m{2.4, 3.2};  ///< floor to ceiling [m]
+  CountRange furniture{6, 12};      ///< pieces to place; as many as fit are placed
+  CountRange lights{2, 6};          ///< ceiling lights
+  UniformRange light_intensity{0.4, 1.5};  ///< diffuse grey level of each ceiling light
+  /// Grey-level difference between the two colours of each wall and floor texture [0..1]:
+  /// low is textureless, high is strong visual texture.
+  UniformRange texture_contrast{0.1, 0.6};
+  /// Least horizontal distance from furniture and walls to the path [m] (the vehicle's
+  /// radius plus a margin for tracking error).
+  double path_clearance_m = 0.7;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("enabled", enabled);
+    a.Field("seed", seed);
+    a.Field("length_m", length_m);
+    a.Field("width_m", width_m);
+    a.Field("height_m", height_m);
+    a.Field("furniture", furniture);
+    a.Field("lights", lights);
+    a.Field("light_intensity", light_intensity);
+    a.Field("texture_contrast", texture_contrast);
+    a.Field("path_clearance_m", path_clearance_m);
+  }
+  void Validate() const;
+};
+
 /// Where the run takes place: the MJCF world and vehicle, the start pose and the light.
 /// Relative model paths are resolved against the repository root (ResolveRepositoryPath).
 struct WorldConfig {
@@ -71,6 +142,7 @@ struct WorldConfig {
   Eigen::Vector3d start_p_WB{0.0, 0.0, 1.2};      ///< start position of B in W [m]
   double start_yaw_deg = 0.0;                     ///< start heading about W's z [deg]
   LightingConfig lighting;
+  RoomGeneratorConfig generator;                  ///< when enabled, the world model is drawn
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -80,6 +152,7 @@ struct WorldConfig {
     a.Field("start_p_WB", start_p_WB);
     a.Field("start_yaw_deg", start_yaw_deg);
     a.Field("lighting", lighting);
+    a.Field("generator", generator);
   }
   void Validate() const;
 };
@@ -92,6 +165,8 @@ std::string RepositoryRoot();
 std::string ResolveRepositoryPath(const std::string& path);
 
 /// The files to compose for a world, resolved: the world model, its props, then the vehicle.
+/// Throws ConfigError for an enabled generator: its room must be written first
+/// (WithGeneratedRoom in sim/world/room_generator.h), which points world.model at it.
 std::vector<std::string> WorldModelFiles(const WorldConfig& world);
 
 }  // namespace dve

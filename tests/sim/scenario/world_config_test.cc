@@ -89,6 +89,17 @@ INSTANTIATE_TEST_SUITE_P(
         ValidationCase{"world:\n  lighting:\n    onboard_light:\n      exponent: 200\n",
                        "bad.yaml:4: world.lighting.onboard_light.exponent: must be in [0, 128], "
                        "got 200"},
+        ValidationCase{"world:\n  generator:\n    lights: {min: 2, max: 9}\n",
+                       "bad.yaml:3: world.generator.lights.max: must be in [1, 6], got 9"},
+        ValidationCase{"world:\n  generator:\n    length_m:\n      min: 8\n      max: 7\n",
+                       "bad.yaml:5: world.generator.length_m.max: must be >= min (8), got 7"},
+        ValidationCase{"world:\n  generator:\n    texture_contrast: {min: -0.1, max: 0.5}\n",
+                       "bad.yaml:3: world.generator.texture_contrast.min: must be in [0, 1], "
+                       "got -0.1"},
+        ValidationCase{"world:\n  generator:\n    path_clearance_m: 9\n",
+                       "bad.yaml:3: world.generator.path_clearance_m: must be in [0, 5], got 9"},
+        ValidationCase{"world:\n  generator:\n    enable: true\n",
+                       "bad.yaml:3: world.generator.enable: unknown key"},
         ValidationCase{"render:\n  camera: \"\"\n", "bad.yaml:2: render.camera: must name an MJCF camera"},
         ValidationCase{"render:\n  width_px: 8\n", "bad.yaml:2: render.width_px: must be in [16, 4096], got 8"},
         ValidationCase{"render:\n  height_px: 5000\n",
