@@ -152,12 +152,7 @@ ExportSummary ExportScenario(const Scenario& scenario, const ExportOptions& opti
   imu.noise = rig.imu;
   imu.update_rate_hz = rig.imu_hz;
   WriteText(dir / kKalibrImuFile, KalibrImuYaml(imu));
-  Scenario recorded = ran;
-  if (scenario.world.generator.enabled) {  // the room as it will lie once the folder is renamed
-    recorded.world.model =
-        (std::filesystem::absolute(options.out) / kGeneratedRoomFile).lexically_normal().string();
-  }
-  WriteText(dir / kScenarioFile, ScenarioToYaml(recorded));
+  WriteText(dir / kScenarioFile, ScenarioToYaml(AsRecorded(ran, scenario)));
 
   nlohmann::ordered_json provenance;
   provenance["schema"] = "dve.dataset_export";

@@ -52,7 +52,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   RunRecorder recorder(options.out_dir);
   const std::unique_ptr<ClosedLoop> loop =
       ClosedLoop::ForScenario(WithGeneratedRoom(scenario, options.out_dir), &recorder);
-  recorder.WriteText("scenario.yaml", ScenarioToYaml(loop->scenario()));
+  recorder.WriteText("scenario.yaml", ScenarioToYaml(AsRecorded(loop->scenario(), scenario)));
   if (options.on_start) options.on_start(*loop);
   if (options.frame_observer) loop->ObserveFrames(options.frame_observer);
   std::unique_ptr<mapping::RunMaps> maps;

@@ -101,9 +101,10 @@ struct RoomGeneratorConfig {
   /// The room's seed, apart from the run's: a noise study over seeds stays in one room, and a
   /// sweep over this key visits rooms.
   std::uint64_t seed = 1;
-  /// Inner extent along x_W [m]; at least 6.2 m holds the paper's 4.8 m rectangle.
-  UniformRange length_m{6.5, 9.0};
-  UniformRange width_m{4.5, 7.0};   ///< inner extent along y_W [m]
+  /// Inner extents along x_W and y_W [m], around the paper's 7.6 x 5 m room: the smallest
+  /// holds its rectangle flight and its hand-held loop with the default clearance.
+  UniformRange length_m{7.0, 10.0};
+  UniformRange width_m{5.0, 7.5};
   UniformRange height_m{2.4, 3.2};  ///< floor to ceiling [m]
   CountRange furniture{6, 12};      ///< pieces to place; as many as fit are placed
   CountRange lights{2, 6};          ///< ceiling lights

@@ -417,4 +417,10 @@ Scenario WithGeneratedRoom(const Scenario& scenario, const std::string& dir) {
   return generated;
 }
 
+Scenario AsRecorded(const Scenario& ran, const Scenario& original) {
+  Scenario recorded = ran;
+  if (original.world.generator.enabled) recorded.world = original.world;
+  return recorded;
+}
+
 }  // namespace dve

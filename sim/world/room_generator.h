@@ -43,8 +43,14 @@ GeneratedRoom GenerateRoom(const RoomGeneratorConfig& config,
 
 /// The scenario itself when world.generator is off. Otherwise writes its room to
 /// `dir`/room.xml (atomically) and returns the scenario with world.model naming that file
-/// (absolute) and the generator off, which is what then runs and what scenario.yaml records.
+/// (absolute) and the generator off: what the loop then loads.
 Scenario WithGeneratedRoom(const Scenario& scenario, const std::string& dir);
+
+/// What a run or export records as its scenario.yaml: the scenario as it ran, but with the
+/// `original` world section when that one generated its room. The generator rebuilds the
+/// same room.xml from it, wherever the folder has moved since (a run folder is renamed into
+/// place once complete, which would leave a recorded path to room.xml stale).
+Scenario AsRecorded(const Scenario& ran, const Scenario& original);
 
 /// The file WithGeneratedRoom writes, in its folder.
 inline constexpr const char* kGeneratedRoomFile = "room.xml";

@@ -11,6 +11,7 @@
 
 #include "sim/eval/trajectory.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/world/room_generator.h"
 
 namespace dve {
 namespace {
@@ -43,6 +44,21 @@ RunResult RunInto(const Scenario& scenario, const std::string& name) {
   options.out_dir = ::testing::TempDir() + name;
   std::filesystem::remove_all(options.out_dir);
   return RunScenario(scenario, options);
+}
+
+// A generated room lies beside the run, and the recorded scenario rebuilds it byte for byte.
+TEST(RunScenarioTest, AGeneratedRoomIsWrittenBesideTheRun) {
+  const Scenario s = LoadScenarioFile("scenarios/procedural_room_handheld.yaml",
+                                      {{"render.width_px", "160"},
+                                       {"render.height_px", "120"},
+                                       {"duration_s", "2"}});
+  RunInto(s, "run_generated_room");
+  const std::string dir = ::testing::TempDir() + "run_generated_room";
+  const std::string room = ReadText(dir + "/room.xml");
+  EXPECT_EQ(room, GenerateRoom(s.world.generator, ReferencePathSamples(s)).mjcf);
+  const Scenario recorded = LoadScenarioFile(dir + "/scenario.yaml");
+  EXPECT_TRUE(recorded.world.generator.enabled);
+  EXPECT_EQ(GenerateRoom(recorded.world.generator, ReferencePathSamples(recorded)).mjcf, room);
 }
 
 TEST(RunScenarioTest, ADivergedRunStopsAndSaysWhenAndWhy) {

@@ -186,6 +186,19 @@ TEST(RoomGenerator, AnEnabledGeneratorHasNoModelFilesUntilItsRoomIsWritten) {
   fs::remove_all(dir);
 }
 
+TEST(RoomGenerator, TheRecordedScenarioKeepsTheGenerator) {
+  const Scenario original = HandheldScenario();
+  Scenario ran = original;
+  ran.world.model = "/somewhere/room.xml";
+  ran.world.generator.enabled = false;
+  ran.duration_s = 3.0;
+  const Scenario recorded = AsRecorded(ran, original);
+  EXPECT_TRUE(recorded.world.generator.enabled);
+  EXPECT_EQ(recorded.world.model, original.world.model);
+  EXPECT_EQ(recorded.duration_s, 3.0);  // the rest as it ran
+  EXPECT_EQ(AsRecorded(RectangleFlightScenario(), Scenario()).reference.kind, "rectangle");
+}
+
 // The room renders with the vehicle in it: a lit room seen from the path's start shows walls
 // and furniture (depth within the room) and visual texture.
 TEST(RoomGenerator, TheGeneratedRoomRenders) {
