@@ -98,7 +98,7 @@ void RoomGeneratorConfig::Validate() const {
 }
 
 void WorldConfig::Validate() const {
-  // A generated room is written per run; world.model then names it (or nothing yet).
+  // With the generator on, world.model is unused: the room is drawn per run.
   if (!generator.enabled) RequireModelFile("model", model);
   RequireModelFile("vehicle", vehicle);
   for (std::size_t k = 0; k < props.size(); ++k) {

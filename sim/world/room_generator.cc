@@ -196,7 +196,8 @@ std::string SurfaceAssets(RandomStream& r, const std::string& name, const Unifor
   const Eigen::Vector3d rgb2 = (other * tint).cwiseMin(1.0).cwiseMax(0.0);
   const std::string colours = "rgb1=\"" + Nums({rgb1.x(), rgb1.y(), rgb1.z()}) + "\" ";
   const std::string second = Nums({rgb2.x(), rgb2.y(), rgb2.z()});
-  std::string texture = "    <texture name=\"" + name + "\" type=\"2d\" width=\"64\" height=\"64\" ";
+  std::string texture =
+      "    <texture name=\"" + name + "\" type=\"2d\" width=\"64\" height=\"64\" ";
   switch (r.NextU64() % 3) {
     case 0:  // speckled plaster or carpet
       texture += "builtin=\"flat\" " + colours + "mark=\"random\" random=\"" +
@@ -263,7 +264,9 @@ std::vector<Eigen::Vector3d> ReferencePathSamples(const Scenario& scenario) {
   std::vector<Eigen::Vector3d> samples;
   auto sample = [&](double end_s, auto position_at) {
     const int steps = static_cast<int>(std::ceil(end_s / kSampleStepS));
-    for (int k = 0; k <= steps; ++k) samples.push_back(position_at(std::min(k * kSampleStepS, end_s)));
+    for (int k = 0; k <= steps; ++k) {
+      samples.push_back(position_at(std::min(k * kSampleStepS, end_s)));
+    }
   };
   if (scenario.reference.kind == "handheld") {
     const HandheldPath path(scenario.reference.handheld);

@@ -17,13 +17,15 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using RowMajor3d = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 Scenario HandheldScenario() {
   Scenario s;
   s.world.generator.enabled = true;
   s.reference.kind = "handheld";
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(-1.5, -1.0, 1.3), Eigen::Vector3d(1.5, -0.5, 1.4),
-                                   Eigen::Vector3d(1.0, 1.2, 1.3), Eigen::Vector3d(-1.2, 0.8, 1.2)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(-1.5, -1.0, 1.3), Eigen::Vector3d(1.5, -0.5, 1.4),
+        Eigen::Vector3d(1.0, 1.2, 1.3), Eigen::Vector3d(-1.2, 0.8, 1.2)}) {
     HandheldWaypointConfig w;
     w.position = p;
     s.reference.handheld.waypoints.push_back(w);
@@ -85,7 +87,7 @@ TEST(RoomGenerator, DrawsWithinTheRanges) {
 
 // Horizontal distance from q to the box geom g of the loaded model (0 inside) [m].
 double DistanceToGeom(const mjModel* m, const mjData* d, int g, const Eigen::Vector2d& q_W) {
-  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WG(d->geom_xmat + 9 * g);
+  const Eigen::Map<const RowMajor3d> R_WG(d->geom_xmat + 9 * g);
   const Eigen::Map<const Eigen::Vector3d> p_WG(d->geom_xpos + 3 * g);
   const Eigen::Map<const Eigen::Vector3d> half(m->geom_size + 3 * g);
   // Furniture turns about z only, so the box's footprint is its x-y rectangle.
@@ -120,7 +122,7 @@ TEST(RoomGenerator, FurnitureNeverMeetsTheWallsOrThePath) {
         if (body.rfind("furniture_", 0) != 0) continue;
         ++furniture_geoms;
         ASSERT_EQ(m->geom_type[geom], mjGEOM_BOX);
-        const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->geom_xmat + 9 * geom);
+        const Eigen::Map<const RowMajor3d> R(d->geom_xmat + 9 * geom);
         const Eigen::Map<const Eigen::Vector3d> p(d->geom_xpos + 3 * geom);
         const Eigen::Map<const Eigen::Vector3d> half(m->geom_size + 3 * geom);
         for (int corner = 0; corner < 8; ++corner) {
@@ -137,7 +139,8 @@ TEST(RoomGenerator, FurnitureNeverMeetsTheWallsOrThePath) {
         for (const Eigen::Vector3d& q : path) {
           nearest = std::min(nearest, DistanceToGeom(m, d, geom, q.head<2>()));
         }
-        // 1e-4 m: the MJCF's positions and angles are written to 4 decimals.
+        // 1 mm, ten times what rounding the MJCF's positions (m) and angles (deg) to 4
+        // decimals can move a corner within 1 m of its centre: 1e-4 m + 1 m * 1e-4 * pi/180.
         EXPECT_GE(nearest, g.path_clearance_m - 1e-3) << body << " seed " << seed;
       }
       EXPECT_GE(furniture_geoms, static_cast<int>(room.furniture.size()));
