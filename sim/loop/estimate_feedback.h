@@ -31,6 +31,7 @@ class EstimateFeedback : public StateFeedback {
   /// One frame: the front end, then the filter update; wall time of each into the pointers.
   EstimatorUpdateReport AddRgbd(const RgbdFrame& frame, double* front_end_s, double* filter_s);
 
+  const EstimatorConfig& config() const { return config_; }
   const Estimator& estimator() const { return estimator_; }
   /// The detections of the last frame.
   const FeatureList& last_detections() const { return last_detections_; }

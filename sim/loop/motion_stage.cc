@@ -48,7 +48,7 @@ void RotorFlight::Control(TimeNs t) {
 }
 
 void RotorFlight::Record(TimeNs t, const TruthState& truth, LoopSummary& summary,
-                         RunRecorder* recorder) const {
+                         RunRecorder* recorder) {
   const double error = (truth.p_WB - reference_point_.p_W).norm();
   squared_error_sum_ += error * error;
   summary.tracking_max_m = std::max(summary.tracking_max_m, error);

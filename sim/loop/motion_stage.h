@@ -30,7 +30,7 @@ class MotionStage {
   /// Stage 4, at a control tick after Control: tracking error into `summary`, the flight's
   /// reference and commands into `recorder` (when there is one).
   virtual void Record(TimeNs t, const TruthState& truth, LoopSummary& summary,
-                      RunRecorder* recorder) const = 0;
+                      RunRecorder* recorder) = 0;
   /// Controller figures into `summary` (its `samples` already counted).
   virtual void Summarise(LoopSummary& summary) const = 0;
   /// True when the plant is flown (by its rotors), false when it is carried.
@@ -50,7 +50,7 @@ class RotorFlight : public MotionStage {
   void Advance(TimeNs t, TimeNs period) override;
   void Control(TimeNs t) override;
   void Record(TimeNs t, const TruthState& truth, LoopSummary& summary,
-              RunRecorder* recorder) const override;
+              RunRecorder* recorder) override;
   void Summarise(LoopSummary& summary) const override;
   bool flies() const override { return true; }
   std::string PlantWiring(const RatesConfig& rates) const override;
@@ -66,7 +66,7 @@ class RotorFlight : public MotionStage {
   AttitudeCommand pending_command_;
   FlightReferencePoint reference_point_;  // of the last control tick
   Eigen::VectorXd rotor_thrusts_N_;       // what the attitude loop asked of the rotors last tick
-  mutable double squared_error_sum_ = 0.0;  // tracking error, summed over control ticks [m^2]
+  double squared_error_sum_ = 0.0;  // tracking error, summed over control ticks [m^2]
 };
 
 /// The sensor unit carried along reference.handheld: the plant placed kinematically on the
@@ -78,7 +78,7 @@ class CarriedPath : public MotionStage {
 
   void Advance(TimeNs t, TimeNs period) override;
   void Control(TimeNs) override {}
-  void Record(TimeNs, const TruthState&, LoopSummary&, RunRecorder*) const override {}
+  void Record(TimeNs, const TruthState&, LoopSummary&, RunRecorder*) override {}
   void Summarise(LoopSummary&) const override {}
   bool flies() const override { return false; }
   std::string PlantWiring(const RatesConfig& rates) const override;

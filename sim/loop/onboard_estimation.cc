@@ -36,8 +36,7 @@ EstimatorConfig WithModelExtrinsics(EstimatorConfig config, const Plant& plant,
 OnboardEstimation::OnboardEstimation(const Scenario& scenario, Plant& plant, SensorTaps taps)
     : plant_(plant),
       sensors_(scenario, plant),
-      config_(WithModelExtrinsics(scenario.estimator, plant, sensors_)),
-      feedback_(config_),
+      feedback_(WithModelExtrinsics(scenario.estimator, plant, sensors_)),
       imu_schedule_("imu", scenario.rates.imu_period_ns()),
       camera_schedule_("camera", scenario.rates.camera_period_ns()),
       taps_(std::move(taps)) {
@@ -115,7 +114,7 @@ DepthObservation OnboardEstimation::ObserveDepthOf(const RgbdFrame& frame) const
 
 std::string OnboardEstimation::Wiring(const Scenario& scenario) const {
   const RatesConfig& r = scenario.rates;
-  const FilterExtrinsicsConfig& e = config_.filter.extrinsics;
+  const FilterExtrinsicsConfig& e = config().filter.extrinsics;
   std::ostringstream out;
   out << "  2. sensors    " << r.imu_hz << " Hz  IMU model at site 'imu' (stream 'imu') -> "
       << "Estimator::AddImu\n"
@@ -124,7 +123,7 @@ std::string OnboardEstimation::Wiring(const Scenario& scenario) const {
       << (scenario.render.shadows ? " (shadows)" : "") << " -> low-light camera "
       << "(illuminance scale " << scenario.sensors.camera.illuminance_scale
       << ", stream 'camera') + D435 depth (stream 'depth') -> front end (gamma "
-      << config_.features.selection.gamma << ") -> EKF\n"
+      << config().features.selection.gamma << ") -> EKF\n"
       << "               estimator W = plant W at t = 0 (started from the true state); "
       << "extrinsics from the model: p_IC " << e.p_IC_m.transpose() << " m, rpy_IC "
       << e.rpy_IC_deg.transpose() << " deg\n";

@@ -65,7 +65,7 @@ class OnboardEstimation {
   OnboardEstimation(const Scenario& scenario, Plant& plant, SensorTaps taps = {});
 
   /// The estimator's configuration as it runs.
-  const EstimatorConfig& config() const { return config_; }
+  const EstimatorConfig& config() const { return feedback_.config(); }
   const StateFeedback& feedback() const { return feedback_; }
   const Estimator& estimator() const { return feedback_.estimator(); }
   /// Every camera frame so far.
@@ -96,7 +96,6 @@ class OnboardEstimation {
 
   const Plant& plant_;
   OnboardSensors sensors_;
-  EstimatorConfig config_;
   EstimateFeedback feedback_;
   Schedule imu_schedule_;
   Schedule camera_schedule_;
