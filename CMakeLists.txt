@@ -49,6 +49,7 @@ set(DVE_LIBRARY_FOLDERS
   sim/render
   sim/sensors
   sim/control
+  sim/world
   sim/loop
   sim/eval
   sim/mapping
@@ -62,5 +63,6 @@ foreach(folder IN LISTS DVE_LIBRARY_FOLDERS)
   endif()
 endforeach()
 add_subdirectory(tests)
+dve_checked_tests_target()
 
 dve_check_estimator_dependencies()

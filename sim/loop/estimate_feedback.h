@@ -4,8 +4,9 @@
 #include <string>
 
 #include "estimator/estimator.h"
+#include "estimator/estimator_config.h"
 #include "estimator/feature_front_end.h"
-#include "sim/loop/closed_loop.h"
+#include "sim/loop/state_feedback.h"
 
 namespace dve {
 
@@ -30,6 +31,7 @@ class EstimateFeedback : public StateFeedback {
   /// One frame: the front end, then the filter update; wall time of each into the pointers.
   EstimatorUpdateReport AddRgbd(const RgbdFrame& frame, double* front_end_s, double* filter_s);
 
+  const EstimatorConfig& config() const { return config_; }
   const Estimator& estimator() const { return estimator_; }
   /// The detections of the last frame.
   const FeatureList& last_detections() const { return last_detections_; }
