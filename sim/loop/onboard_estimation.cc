@@ -45,6 +45,14 @@ OnboardEstimation::OnboardEstimation(const Scenario& scenario, Plant& plant, Sen
 
 void OnboardEstimation::SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summary,
                                 RunRecorder* recorder) {
+  // A frame stamped between the last tick and this one goes before this tick's IMU sample,
+  // one stamped at this tick after it.
+  const auto deliver_pending_up_to = [&](TimeNs latest) {
+    if (!pending_ || pending_->frame.t > latest) return;
+    Deliver(*pending_, timing, summary, recorder);
+    pending_.reset();
+  };
+  deliver_pending_up_to(t - 1);
   if (imu_schedule_.FiresAt(t)) {
     WallClock::time_point start = WallClock::now();
     const ImuReading reading = sensors_.SampleImu();
@@ -55,26 +63,38 @@ void OnboardEstimation::SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summa
     if (taps_.imu) taps_.imu(reading, plant_.Truth());
     ++summary.imu_samples;
   }
+  deliver_pending_up_to(t);  // (Scenario::Validate keeps a stamp before the next capture)
   if (!camera_schedule_.FiresAt(t)) return;
-  double render_s = 0.0, models_s = 0.0, front_end_s = 0.0, filter_s = 0.0;
-  const std::optional<RgbdFrame> captured = sensors_.CaptureRgbd(&render_s, &models_s);
-  if (!captured) return;  // dropped (sensors.camera_timing.drop_probability)
-  const RgbdFrame& frame = *captured;
+  double render_s = 0.0, models_s = 0.0;
+  std::optional<RgbdFrame> frame = sensors_.CaptureRgbd(&render_s, &models_s);
+  timing.render_s += render_s;
+  timing.sensors_s += models_s;
+  if (!frame) return;  // dropped (sensors.camera_timing.drop_probability)
+  CapturedFrame captured{std::move(*frame), sensors_.CameraPose()};
+  if (captured.frame.t <= t) {
+    Deliver(captured, timing, summary, recorder);
+  } else {
+    pending_ = std::move(captured);
+  }
+}
+
+void OnboardEstimation::Deliver(const CapturedFrame& captured, LoopTiming& timing,
+                                LoopSummary& summary, RunRecorder* recorder) {
+  const RgbdFrame& frame = captured.frame;
+  double front_end_s = 0.0, filter_s = 0.0;
   FrameRecord record;
   record.update = feedback_.AddRgbd(frame, &front_end_s, &filter_s);
   record.mean_grey = sensors_.last_mean_grey();
   record.render_mean_grey = sensors_.last_render_mean_grey();
   record.audit = track_audit_.Update(estimator().TrackedFeatures(), frame.intrinsics,
-                                     sensors_.last_true_depth(), sensors_.CameraPose());
-  timing.render_s += render_s;
-  timing.sensors_s += models_s;
+                                     sensors_.last_true_depth(), captured.X_WC);
   timing.front_end_s += front_end_s;
   timing.filter_s += filter_s;
   ++summary.camera_frames;
   frames_.push_back(record);
   if (taps_.camera) taps_.camera(frame, record, feedback_.last_detections());
   if (frame_observer_) frame_observer_(frame, feedback_.last_detections(), estimator());
-  if (depth_observer_) depth_observer_(ObserveDepthOf(frame));
+  if (depth_observer_) depth_observer_(ObserveDepthOf(captured));
   if (recorder) {
     recorder->RecordFrame(record.update.frame, record.mean_grey, record.render_mean_grey,
                           record.audit);
@@ -98,18 +118,19 @@ void OnboardEstimation::Summarise(LoopSummary& summary) const {
   summary.divergence_reason = d.reason;
 }
 
-DepthObservation OnboardEstimation::ObserveDepthOf(const RgbdFrame& frame) const {
+DepthObservation OnboardEstimation::ObserveDepthOf(const CapturedFrame& captured) const {
   const TruthState& truth = plant_.Truth();
   const StateEstimate estimate = feedback_.Current();
   const Eigen::Isometry3d X_WB_true = Eigen::Translation3d(truth.p_WB) * truth.q_WB;
   const Eigen::Isometry3d X_WB_estimate = Eigen::Translation3d(estimate.p_WB) * estimate.q_WB;
+  const Eigen::Isometry3d X_BC = X_WB_true.inverse() * sensors_.CameraPose();  // rigid
   DepthObservation o;
-  o.t = frame.t;
-  o.intrinsics = frame.intrinsics;
-  o.depth_m = frame.depth;
+  o.t = captured.frame.t;
+  o.intrinsics = captured.frame.intrinsics;
+  o.depth_m = captured.frame.depth;
   o.true_depth_m = sensors_.last_true_depth();
-  o.X_WC_true = sensors_.CameraPose();
-  o.X_WC_estimate = X_WB_estimate * (X_WB_true.inverse() * o.X_WC_true);
+  o.X_WC_true = captured.X_WC;
+  o.X_WC_estimate = X_WB_estimate * X_BC;
   o.estimate_diverged = estimator().divergence().diverged;
   return o;
 }

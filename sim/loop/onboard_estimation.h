@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,7 +56,10 @@ struct SensorTaps {
 /// Stage 2 of the closed loop where an estimator runs: the onboard sensors fire on their own
 /// schedules (the IMU model at rates.imu_hz into Estimator::AddImu; at rates.camera_hz the
 /// render through the low-light camera and D435 depth models into the front end and the
-/// filter). The estimator's estimate is the feedback a flight's controller reads.
+/// filter). A frame stamped late (sensors.camera_timing) reaches the estimator at the first
+/// tick at or after its stamp, after that tick's IMU sample, so the estimator gets every
+/// sample in stamp order, as a replay of the run's dataset gives them. The estimator's
+/// estimate is the feedback a flight's controller reads.
 class OnboardEstimation {
  public:
   /// Mounts the sensors on `plant` (which must outlive this) and starts the estimator from the
@@ -77,8 +81,9 @@ class OnboardEstimation {
   using DepthObserver = std::function<void(const DepthObservation&)>;
   void ObserveDepth(DepthObserver observer) { depth_observer_ = std::move(observer); }
 
-  /// Stage 2 at `t`: each sensor whose schedule fires, into the estimator; wall time into
-  /// `timing`, counts into `summary`, frames into `recorder` (when there is one).
+  /// Stage 2 at `t`: each sensor whose schedule fires, and a frame whose stamp has come, into
+  /// the estimator; wall time into `timing`, counts into `summary`, frames into `recorder`
+  /// (when there is one).
   void SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summary, RunRecorder* recorder);
   /// Stage 4 at a control tick: the estimate's error into `summary` and the estimate into
   /// `recorder`.
@@ -92,7 +97,16 @@ class OnboardEstimation {
   std::string Wiring(const Scenario& scenario) const;
 
  private:
-  DepthObservation ObserveDepthOf(const RgbdFrame& frame) const;
+  /// A frame captured and not yet given to the estimator, with the camera pose it was
+  /// exposed from (the track audit and the map compare against that pose).
+  struct CapturedFrame {
+    RgbdFrame frame;
+    Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  };
+
+  void Deliver(const CapturedFrame& captured, LoopTiming& timing, LoopSummary& summary,
+               RunRecorder* recorder);
+  DepthObservation ObserveDepthOf(const CapturedFrame& captured) const;
 
   const Plant& plant_;
   OnboardSensors sensors_;
@@ -100,6 +114,7 @@ class OnboardEstimation {
   Schedule imu_schedule_;
   Schedule camera_schedule_;
   TrackAudit track_audit_;
+  std::optional<CapturedFrame> pending_;  ///< at most one: its stamp is under a period late
   std::vector<FrameRecord> frames_;
   SensorTaps taps_;
   FrameObserver frame_observer_;

@@ -95,11 +95,14 @@ void Scenario::Validate() const {
   ValidateNested("outcome", outcome);
   ValidateNested("estimator", estimator);
   ValidateNested("mapping", mapping);
-  // Stamps must stay in time order for the estimator: the varying delay is under a period.
-  if (sensors.camera_timing.timestamp_jitter_s >= 1.0 / rates.camera_hz) {
+  // A late frame reaches the estimator at its stamp (OnboardEstimation): before the next
+  // frame is captured, so that frames stay in order and one waits at a time.
+  const CameraTimingConfig& timing = sensors.camera_timing;
+  if (timing.time_offset_s + timing.timestamp_jitter_s >= 1.0 / rates.camera_hz) {
     throw ConfigError("sensors.camera_timing.timestamp_jitter_s",
-                      "must be below the camera period 1/" + FormatValue(rates.camera_hz) +
-                          " s, got " + FormatValue(sensors.camera_timing.timestamp_jitter_s));
+                      "time_offset_s + timestamp_jitter_s must be below the camera period 1/" +
+                          FormatValue(rates.camera_hz) + " s, got " +
+                          FormatValue(timing.time_offset_s + timing.timestamp_jitter_s));
   }
   if (pass_criteria.map_accuracy_p90_max_m > 0.0 && !mapping.enabled) {
     throw ConfigError("pass_criteria.map_accuracy_p90_max_m",

@@ -161,7 +161,9 @@ TEST(DatasetCommandsTest, RosbagInfoListsTopicsTypesAndCounts) {
   expect_topic("/depth0/image_raw", frames, "sensor_msgs/Image");
   expect_topic("/imu0", imu, "sensor_msgs/Imu");
   expect_topic("/groundtruth/pose", imu, "geometry_msgs/PoseStamped");
-  EXPECT_EQ(frames, 21);  // 10 Hz over 2 s, both ends included
+  // 10 Hz over 2 s, both ends included, less the last: stamped late by the stamp jitter, it
+  // would reach the estimator after the run's end.
+  EXPECT_EQ(frames, 20);
   EXPECT_EQ(imu, 401);    // 200 Hz
 }
 
@@ -233,7 +235,7 @@ TEST(DatasetCommandsTest, EurocExportParsesAsEuroc) {
     EXPECT_TRUE(fs::exists(mav + "depth0/data/" + f[1]));
     ++frames;
   }
-  EXPECT_EQ(frames, 16);
+  EXPECT_EQ(frames, 15);  // 0-1.4 s; the frame of 1.5 s would arrive after the end
 
   const YAML::Node cam_yaml = YAML::LoadFile(mav + "cam0/sensor.yaml");
   EXPECT_EQ(cam_yaml["sensor_type"].as<std::string>(), "camera");

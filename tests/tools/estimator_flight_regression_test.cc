@@ -74,11 +74,13 @@ TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCr
   }
   std::ifstream metrics_file(out + "/metrics.json");
   const nlohmann::json metrics = nlohmann::json::parse(metrics_file);
-  EXPECT_EQ(metrics["camera_frames"].get<int>(), 141);  // 10 Hz over 14 s, t = 0 included
+  // 10 Hz over 14 s, t = 0 included; the last frame's stamp (late by the stamp jitter) falls
+  // after the run's end, so it never reaches the estimator.
+  EXPECT_EQ(metrics["camera_frames"].get<int>(), 140);
   EXPECT_EQ(metrics["pass_criteria"].size(), 4u);
 
   // The video: one frame per camera frame after the start, colour beside depth.
-  EXPECT_THAT(result.output, HasSubstr("video: " + out + "/onboard.mp4 (140 frames)"));
+  EXPECT_THAT(result.output, HasSubstr("video: " + out + "/onboard.mp4 (139 frames)"));
   EXPECT_FALSE(std::filesystem::exists(out + "/onboard.partial.mp4"));
   cv::VideoCapture video(out + "/onboard.mp4");
   ASSERT_TRUE(video.isOpened());
@@ -89,7 +91,7 @@ TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCr
     EXPECT_EQ(frame.rows, 240);
     ++frames;
   }
-  EXPECT_EQ(frames, 140);
+  EXPECT_EQ(frames, 139);
 }
 
 }  // namespace

@@ -175,14 +175,14 @@ TEST(ClosedLoopTest, EstimatorFedFlightFeedsTheEstimatorAtItsRates) {
   loop->Run();
   const LoopSummary& s = loop->summary();
   EXPECT_EQ(s.imu_samples, 401);   // 200 Hz over 2 s, t = 0 included
-  EXPECT_EQ(s.camera_frames, 21);  // 10 Hz over 2 s, t = 0 included
-  ASSERT_EQ(loop->frames().size(), 21u);
+  // 10 Hz over 2 s, t = 0 included; the frame of t = 2 s is stamped late (the stamp jitter)
+  // and the run ends before its stamp.
+  EXPECT_EQ(s.camera_frames, 20);
+  ASSERT_EQ(loop->frames().size(), 20u);
   // The first frame (t = 0) fills the empty filter with new features.
   EXPECT_GT(loop->frames().front().update.frame.detected.Total(), 0);
   EXPECT_GT(loop->frames().front().update.frame.initialised.Total(), 0);
-  // The filter kept up: the last frame's stamp is late by the stamp jitter, under 1 ms.
-  EXPECT_GE(loop->estimator()->Estimate().t, loop->now_ns());
-  EXPECT_LT(loop->estimator()->Estimate().t, loop->now_ns() + SecondsToNs(1e-3));
+  EXPECT_EQ(loop->estimator()->Estimate().t, loop->now_ns());  // the filter kept up
   EXPECT_GT(loop->timing().render_s, 0.0);
 }
 
@@ -215,6 +215,35 @@ TEST(ClosedLoopTest, CameraStampsAreLateByTheOffsetAndJitterAndFramesDrop) {
   }
   EXPECT_NE(*std::min_element(delays.begin(), delays.end()),
             *std::max_element(delays.begin(), delays.end()));  // it varies
+}
+
+// A stamp later than the next IMU samples: the frame waits for its stamp, so the estimator
+// gets every IMU sample before it first, as a replay in stamp order would give them.
+TEST(ClosedLoopTest, AFrameReachesTheEstimatorAtItsStampAfterTheImuSamplesBeforeIt) {
+  Scenario scenario = ShortEstimatorFlight();
+  scenario.sensors.camera_timing.time_offset_s = 0.0123;  // between the IMU's 10 and 15 ms
+  scenario.sensors.camera_timing.timestamp_jitter_s = 0.0;
+  auto loop = ClosedLoop::ForScenario(scenario, nullptr);
+  std::vector<TimeNs> stamps, delivered_at, filter_t;
+  ClosedLoop* observed = loop.get();
+  loop->ObserveFrames([&](const RgbdFrame& frame, const FeatureList&, const Estimator& e) {
+    stamps.push_back(frame.t);
+    delivered_at.push_back(observed->now_ns());
+    filter_t.push_back(e.Estimate().t);
+  });
+  loop->Run();
+  // The frames of 0-1.9 s (the one of t = 0 waits for its stamp too); the one of 2 s is
+  // stamped after the run's end.
+  ASSERT_EQ(stamps.size(), 20u);
+  for (std::size_t i = 0; i < stamps.size(); ++i) {
+    EXPECT_EQ(stamps[i] % PeriodNs(10.0), SecondsToNs(0.0123)) << i;
+    // Given at the first 1 ms physics tick at or after the stamp ...
+    EXPECT_GE(delivered_at[i], stamps[i]) << i;
+    EXPECT_LT(delivered_at[i], stamps[i] + PeriodNs(1000.0)) << i;
+    // ... with the filter at the stamp.
+    EXPECT_EQ(filter_t[i], stamps[i]) << i;
+  }
+  EXPECT_EQ(loop->summary().camera_frames, 20);
 }
 
 TEST(ClosedLoopTest, EqualEstimatorRunsWriteByteIdenticalEstimates) {

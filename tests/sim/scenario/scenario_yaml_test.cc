@@ -159,6 +159,10 @@ INSTANTIATE_TEST_SUITE_P(
                        "bad.yaml:3: sensors.imu.accel_noise_density: must be >= 0, got -2"},
         ValidationCase{"sensors:\n  imu:\n    accel_bias_random_walk: .nan\n",
                        "bad.yaml:3: sensors.imu.accel_bias_random_walk: must be finite, got nan"},
+        ValidationCase{"sensors:\n  camera_timing:\n    time_offset_s: 0.08\n"
+                       "    timestamp_jitter_s: 0.03\n",
+                       "bad.yaml:4: sensors.camera_timing.timestamp_jitter_s: time_offset_s + "
+                       "timestamp_jitter_s must be below the camera period 1/10 s, got 0.11"},
         ValidationCase{"mapping:\n  voxel_m: 0\n",
                        "bad.yaml:2: mapping.voxel_m: must be in [0.005, 1], got 0"},
         ValidationCase{"mapping:\n  max_range_m: -6\n",
