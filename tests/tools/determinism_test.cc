@@ -126,8 +126,14 @@ TEST_F(DeterminismTest, AnotherSeedChangesTheNoiseNotTheStructure) {
     ASSERT_EQ(rows_1.size(), rows_2.size()) << name;
     ASSERT_FALSE(rows_1.empty()) << name;
     EXPECT_EQ(rows_1[0], rows_2[0]) << name << ": header";
+    // frames.csv holds the estimator's frame stamps, which carry the seed's stamp jitter
+    // (under 1 ms): they agree to the millisecond.
+    const auto stamp = [&name](const std::string& row) {
+      const std::string field = FirstField(row);
+      return name == "frames.csv" ? field.substr(0, field.find('.') + 4) : field;
+    };
     for (std::size_t i = 1; i < rows_1.size(); ++i) {
-      ASSERT_EQ(FirstField(rows_1[i]), FirstField(rows_2[i])) << name << " row " << i;
+      ASSERT_EQ(stamp(rows_1[i]), stamp(rows_2[i])) << name << " row " << i;
     }
   }
   // The resolved scenario differs in its seed line only.

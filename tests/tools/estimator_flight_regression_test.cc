@@ -79,8 +79,9 @@ TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCr
   EXPECT_EQ(metrics["camera_frames"].get<int>(), 140);
   EXPECT_EQ(metrics["pass_criteria"].size(), 4u);
 
-  // The video: one frame per camera frame after the start, colour beside depth.
-  EXPECT_THAT(result.output, HasSubstr("video: " + out + "/onboard.mp4 (139 frames)"));
+  // The video: one frame per camera frame the estimator got, colour beside depth (the frame
+  // of t = 0 too: stamped late, it reaches the estimator after the video has started).
+  EXPECT_THAT(result.output, HasSubstr("video: " + out + "/onboard.mp4 (140 frames)"));
   EXPECT_FALSE(std::filesystem::exists(out + "/onboard.partial.mp4"));
   cv::VideoCapture video(out + "/onboard.mp4");
   ASSERT_TRUE(video.isOpened());
@@ -91,7 +92,7 @@ TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCr
     EXPECT_EQ(frame.rows, 240);
     ++frames;
   }
-  EXPECT_EQ(frames, 139);
+  EXPECT_EQ(frames, 140);
 }
 
 }  // namespace
