@@ -12,3 +12,7 @@ add_library(dve_sensors
 target_include_directories(dve_sensors PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_sensors PUBLIC dve_core dve_random dve_scenario_config Eigen3::Eigen
                       opencv_core PRIVATE opencv_imgproc)
+# The per-pixel loops select between values they have already computed (inf and nan included)
+# instead of branching; GCC vectorises such loops only when it may assume that floating-point
+# operations do not trap. Results are unchanged: this allows no reassociation or contraction.
+target_compile_options(dve_sensors PRIVATE -fno-trapping-math)

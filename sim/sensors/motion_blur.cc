@@ -3,11 +3,263 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace dve {
+
+namespace {
+
+// Three channels (B, G, R) and an unused fourth in one SSE register: a pixel's whole colour
+// is one instruction (GCC/Clang vector extensions, SSE2 on x86-64).
+using Lanes = std::int32_t __attribute__((vector_size(16)));
+using LanesF = float __attribute__((vector_size(16)));
+
+// Depths under this count as it [m]: keeps 1 / z and the paths finite (the renderer's near
+// plane is farther).
+constexpr float kMinDepth = 1e-3f;
+// Paths are cut to this extent [px], so that positions convert to int safely.
+constexpr float kMaxPathPx = 1e6f;
+inline float Cut(float px) { return std::min(std::max(px, -kMaxPathPx), kMaxPathPx); }
+// Paths at least this long along their major axis [px] are integrated exactly from the line
+// sums; shorter ones are sampled once per line they cross, where the sums' float fractions
+// would lose precision in the division by the length.
+constexpr float kExactWidthPx = 0.5f;
+
+/// Running sums of the render along its rows or its columns (lines): knot i of a line holds
+/// the sum of its pixels 0 .. i-1 (exact, int32), so a line's integral between any two
+/// positions is a difference of two knots plus the fractions of the end pixels.
+struct LineSums {
+  const Lanes* knots;
+  std::ptrdiff_t line_stride;  ///< from line k to line k + 1
+  std::ptrdiff_t knot_stride;  ///< from knot i to knot i + 1 of a line
+  int length;                  ///< pixels per line
+  int last_line;
+
+  const Lanes* Line(int k) const { return knots + k * line_stride; }
+  Lanes Knot(const Lanes* line, int i) const { return line[i * knot_stride]; }
+  LanesF Pixel(const Lanes* line, int i) const {
+    return __builtin_convertvector(Knot(line, i + 1) - Knot(line, i), LanesF);
+  }
+};
+
+inline Lanes PixelLanes(const std::uint8_t* p) { return Lanes{p[0], p[1], p[2], 0}; }
+
+/// Fills `knots` with the sums along the rows of `bgr` ((cols + 1) knots per row).
+LineSums BuildRowSums(const cv::Mat& bgr, std::vector<Lanes>& knots) {
+  const int rows = bgr.rows, cols = bgr.cols;
+  knots.resize(static_cast<std::size_t>(rows) * (cols + 1));
+  Lanes* knot = knots.data();
+  for (int r = 0; r < rows; ++r) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
+    Lanes sum{};
+    *knot++ = sum;
+    for (int c = 0; c < cols; ++c, p += 3) *knot++ = sum += PixelLanes(p);
+  }
+  return {knots.data(), cols + 1, 1, cols, rows - 1};
+}
+
+/// Fills `knots` with the sums down the columns of `bgr`, stored row by row (knot r of
+/// column c at r cols + c), so that they are built in one pass over the image.
+LineSums BuildColumnSums(const cv::Mat& bgr, std::vector<Lanes>& knots) {
+  const int rows = bgr.rows, cols = bgr.cols;
+  knots.assign(static_cast<std::size_t>(rows + 1) * cols, Lanes{});
+  for (int r = 0; r < rows; ++r) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
+    const Lanes* above = knots.data() + static_cast<std::size_t>(r) * cols;
+    Lanes* below = knots.data() + static_cast<std::size_t>(r + 1) * cols;
+    for (int c = 0; c < cols; ++c, p += 3) below[c] = above[c] + PixelLanes(p);
+  }
+  return {knots.data(), 1, cols, rows, cols - 1};
+}
+
+/// Where position s [px] falls on a line: pixel i (clamped to the image: beyond it, the
+/// border pixel continues) and the fraction f = s + 1/2 - i, which may leave [0, 1) beyond the
+/// border.
+struct LinePosition {
+  int i;
+  float f;
+};
+inline LinePosition At(float s, int length) {
+  const float x = s + 0.5f;  // pixel i covers x in [i, i + 1)
+  // Truncation differs from floor only on (-1, 0), which the clamp sends to 0 either way.
+  const int i = std::clamp(static_cast<int>(x), 0, length - 1);
+  return {i, x - static_cast<float>(i)};
+}
+
+/// The integral of the render along a path, as an exact integer part (whole pixels) and the
+/// float fractions of the end pixels of each run.
+struct PathIntegral {
+  Lanes whole{};
+  LanesF part{};
+
+  /// Adds `line`'s integral from s0 to s1 [px] (negative when s1 < s0): with
+  /// P(s) = knot[i] + f pixel[i] the integral from the image's edge, P(s1) - P(s0).
+  void AddRun(const LineSums& sums, const Lanes* line, float s0, float s1) {
+    const LinePosition a = At(s0, sums.length), b = At(s1, sums.length);
+    whole += sums.Knot(line, b.i) - sums.Knot(line, a.i);
+    part += b.f * sums.Pixel(line, b.i) - a.f * sums.Pixel(line, a.i);
+  }
+  LanesF Sum() const { return __builtin_convertvector(whole, LanesF) + part; }
+};
+
+/// One row's paths, column by column (arrays, so that the loop filling them vectorises). A
+/// path runs along its major axis (rows when it moves more in u, else columns) and across the
+/// lines of that axis: pixel c's starts at (along[c], across[c]) [px] and moves by
+/// (d_along[c], d_across[c]) over the exposure, oriented so that d_across >= 0 (the mean along a
+/// path does not depend on its direction).
+struct RowPaths {
+  const float* along;
+  const float* across;
+  const float* d_along;
+  const float* d_across;
+  const float* along_per_across;  ///< d_along / d_across (only used where d_across > 0)
+  const float* inv_d_along;       ///< 1 / d_along, 0 when |d_along| < kExactWidthPx (narrow)
+  const float* vertical;          ///< 1 where the major axis is the columns, else 0
+};
+
+/// The mean of the render (taken as constant over each pixel, borders extended) along path c,
+/// uniform in time, from the sums along its major axis. The lines it crosses split it into
+/// runs; a wide path's mean is the sum of the runs' exact integrals over d_along, a narrow
+/// one's the runs' middle pixels weighted by their share of the path.
+LanesF MeanAlongPath(const LineSums& sums, const RowPaths& paths, int c) {
+  const int last_line = sums.last_line;
+  const auto line_of = [last_line](float s) {  // nearest line, clamped like the pixels
+    return std::clamp(static_cast<int>(s + 0.5f), 0, last_line);
+  };
+  const float s0 = paths.along[c], t0 = paths.across[c];
+  const float ds = paths.d_along[c], dt = paths.d_across[c];
+  const int first = line_of(t0), last = line_of(t0 + dt);
+  if (paths.inv_d_along[c] != 0.0f) {
+    PathIntegral integral;
+    float s = s0;
+    for (int k = first; k < last; ++k) {  // the run on line k ends where it crosses k + 1/2
+      const float s_next = s0 + (k + 0.5f - t0) * paths.along_per_across[c];
+      integral.AddRun(sums, sums.Line(k), s, s_next);
+      s = s_next;
+    }
+    integral.AddRun(sums, sums.Line(last), s, s0 + ds);
+    return integral.Sum() * paths.inv_d_along[c];
+  }
+  const auto middle_pixel = [&sums, s0, ds](int k, float share0, float share1) {
+    const Lanes* line = sums.Line(k);
+    return sums.Pixel(line, At(s0 + 0.5f * (share0 + share1) * ds, sums.length).i);
+  };
+  if (first == last) return middle_pixel(first, 0.0f, 1.0f);
+  LanesF mean{};
+  float share = 0.0f;  // the path's parameter, 0 .. 1
+  for (int k = first; k < last; ++k) {
+    const float share_next = (k + 0.5f - t0) / dt;
+    mean += (share_next - share) * middle_pixel(k, share, share_next);
+    share = share_next;
+  }
+  return mean + (1.0f - share) * middle_pixel(last, share, 1.0f);
+}
+
+/// The motion field of one frame (ImageVelocity in single precision, unrolled so that it
+/// vectorises: float keeps the positions to 1e-4 px).
+class ImageMotion {
+ public:
+  ImageMotion(const CameraIntrinsics& k, const CameraTwist& twist, double exposure_s)
+      : fx_(static_cast<float>(k.fx)),
+        fy_(static_cast<float>(k.fy)),
+        v_(twist.v_WC_C.cast<float>()),
+        w_(twist.w_WC_C.cast<float>()),
+        exposure_(static_cast<float>(exposure_s)) {}
+
+  /// The paths of row r (normalised y `y`, true depths `z_row`, normalised x of the columns
+  /// `xs`), which start `lead` seconds before the frame's time [s]; `buffer` holds 7 cols
+  /// floats. `vertical_count` receives the number of paths along the columns.
+  RowPaths FillRow(const float* xs, float y, const float* z_row, int r, float lead, int cols,
+                   float* buffer, int& vertical_count) const {
+    float* const along = buffer;
+    float* const across = along + cols;
+    float* const d_along = across + cols;
+    float* const d_across = d_along + cols;
+    float* const along_per_across = d_across + cols;
+    float* const inv_d_along = along_per_across + cols;
+    float* const vertical = inv_d_along + cols;
+    vertical_count = FillPaths(xs, y, z_row, r, lead, cols, along, across, d_along, d_across,
+                               along_per_across, inv_d_along, vertical);
+    return {along, across, d_along, d_across, along_per_across, inv_d_along, vertical};
+  }
+
+ private:
+  /// FillRow's loop: branch-free (every division is done, unwanted results are selected
+  /// away) and with pointers that alias nothing else, so that it vectorises.
+  int FillPaths(const float* __restrict xs, float y, const float* __restrict z_row, int r,
+                float lead, int cols, float* __restrict along_out, float* __restrict across_out,
+                float* __restrict d_along_out, float* __restrict d_across_out,
+                float* __restrict along_per_across_out, float* __restrict inv_d_along_out,
+                float* __restrict vertical_out) const {
+    const float fx = fx_, fy = fy_, exposure = exposure_;
+    const float vx = v_.x(), vy = v_.y(), vz = v_.z(), wx = w_.x(), wy = w_.y(), wz = w_.z();
+    int vertical_count = 0;
+    for (int c = 0; c < cols; ++c) {
+      const float x = xs[c], z = z_row[c];
+      const float inv_z = z > 0.0f ? 1.0f / std::max(kMinDepth, z) : 0.0f;
+      const float flow_u =
+          fx * (inv_z * (-vx + x * vz) + x * y * wx - (1.0f + x * x) * wy + y * wz);
+      const float flow_v =
+          fy * (inv_z * (-vy + y * vz) + (1.0f + y * y) * wx - x * y * wy - x * wz);
+      const float u = c + Cut(flow_u * lead), v = r + Cut(flow_v * lead);
+      const float du = Cut(-flow_u * exposure), dv = Cut(-flow_v * exposure);
+      const bool vertical = std::fabs(dv) > std::fabs(du);
+      float s = vertical ? v : u, t = vertical ? u : v;
+      float ds = vertical ? dv : du, dt = vertical ? du : dv;
+      // A path that goes back across the lines is walked from its other end.
+      const bool back = dt < 0.0f;
+      s = back ? s + ds : s;
+      t = back ? t + dt : t;
+      ds = back ? -ds : ds;
+      dt = back ? -dt : dt;
+      along_out[c] = s, across_out[c] = t, d_along_out[c] = ds, d_across_out[c] = dt;
+      along_per_across_out[c] = dt > 0.0f ? ds / dt : 0.0f;
+      inv_d_along_out[c] = std::fabs(ds) >= kExactWidthPx ? 1.0f / ds : 0.0f;
+      vertical_out[c] = vertical ? 1.0f : 0.0f;
+      vertical_count += vertical;
+    }
+    return vertical_count;
+  }
+
+  float fx_, fy_;
+  Eigen::Vector3f v_, w_;  ///< the twist
+  float exposure_;
+};
+
+/// Buffers kept from frame to frame (one set per thread): the row and column sums are 5 MB each.
+struct Scratch {
+  std::vector<Lanes> row_knots, column_knots;
+  std::vector<float> xs;     ///< normalised x of each column
+  std::vector<float> paths;  ///< one row's RowPaths
+};
+
+/// Rounds the three channels of `mean` half up into o[0..2], clamped to [0, 255] (which only
+/// float error at the ends of the range can leave); `spill`: o[3] may be written too (the next
+/// pixel's first byte, which that pixel then overwrites).
+inline void StorePixel(LanesF mean, bool spill, std::uint8_t* o) {
+  // Truncating mean + 1/2 rounds half up for mean >= -1/2 and gives at most 0 below.
+  const Lanes rounded = __builtin_convertvector(mean + 0.5f, Lanes);
+  std::uint32_t bytes = 0;
+#if defined(__SSE2__)
+  // The saturating packs clamp on the way to bytes (GCC's generic narrowing goes lane by lane).
+  const __m128i words = _mm_packs_epi32(__m128i(rounded), __m128i(rounded));
+  bytes = static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(words, words)));
+#else
+  for (int channel = 2; channel >= 0; --channel) {
+    bytes = bytes << 8 | static_cast<std::uint32_t>(std::clamp(rounded[channel], 0, 255));
+  }
+#endif
+  std::memcpy(o, &bytes, spill ? 4 : 3);  // little-endian: channel 0 first
+}
+
+}  // namespace
 
 CameraTwist CameraTwistOnBody(const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB,
                               const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& w_WB_B,
@@ -43,81 +295,40 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
   if (out.data == render_bgr.data) {
     throw std::invalid_argument("IntegrateExposure: `out` must not share the render's buffer");
   }
+  if (!twist.v_WC_C.allFinite() || !twist.w_WC_C.allFinite() ||
+      !std::isfinite(timing.exposure_s) || !std::isfinite(timing.row_readout_s)) {
+    throw std::invalid_argument("IntegrateExposure: the twist and the timing must be finite");
+  }
   out.create(render_bgr.size(), CV_8UC3);
   const int rows = render_bgr.rows, cols = render_bgr.cols;
   if (twist.v_WC_C.isZero(0.0) && twist.w_WC_C.isZero(0.0)) {
     render_bgr.copyTo(out);  // no image motion: every path is one point
     return;
   }
-  // The motion field in single precision, pixel by pixel (ImageVelocity, unrolled): float
-  // keeps the positions to 1e-4 px, far below the nearest-pixel sampling.
-  const float fx = static_cast<float>(k.fx), fy = static_cast<float>(k.fy);
-  const float vx = static_cast<float>(twist.v_WC_C.x()), vy = static_cast<float>(twist.v_WC_C.y()),
-              vz = static_cast<float>(twist.v_WC_C.z());
-  const float wx = static_cast<float>(twist.w_WC_C.x()), wy = static_cast<float>(twist.w_WC_C.y()),
-              wz = static_cast<float>(twist.w_WC_C.z());
-  const float exposure = static_cast<float>(timing.exposure_s);
-  const std::uint8_t* const base = render_bgr.data;
-  const std::size_t row_step = render_bgr.step;
-  // Positions along a path in 16.16 fixed point, offset by half a pixel so that the integer
-  // part is the nearest pixel; clamped to the border pixels only when the path leaves the
-  // image (a straight path is inside when both ends are).
-  constexpr float kOne = 65536.0f;
-  const std::int32_t u_max = ((cols - 1) << 16) + 0xFFFF, v_max = ((rows - 1) << 16) + 0xFFFF;
-  const auto fixed = [](float p) { return static_cast<std::int32_t>((p + 0.5f) * kOne); };
-  const auto pixel = [&](std::int32_t u, std::int32_t v) {
-    return base + (v >> 16) * row_step + 3 * (u >> 16);
-  };
-  thread_local std::vector<float> xs;  // normalised x of each column
-  xs.resize(cols);
-  for (int c = 0; c < cols; ++c) xs[c] = static_cast<float>((c - k.cx) / k.fx);
+  thread_local Scratch scratch;
+  const LineSums row_sums = BuildRowSums(render_bgr, scratch.row_knots);
+  LineSums column_sums{};  // built when a path first runs along the columns
+  bool have_column_sums = false;
+  const ImageMotion motion(k, twist, timing.exposure_s);
+  scratch.xs.resize(cols);
+  for (int c = 0; c < cols; ++c) scratch.xs[c] = static_cast<float>((c - k.cx) / k.fx);
+  scratch.paths.resize(7 * static_cast<std::size_t>(cols));
   for (int r = 0; r < rows; ++r) {
-    const float row_time = static_cast<float>((r - 0.5 * (rows - 1)) * timing.row_readout_s);
     // The path runs from q - flow (row_time - T/2) to q - flow (row_time + T/2).
-    const float lead = 0.5f * exposure - row_time;
-    const float y = static_cast<float>((r - k.cy) / k.fy);
-    const float* z_row = true_depth.ptr<float>(r);
+    const double row_time = (r - 0.5 * (rows - 1)) * timing.row_readout_s;
+    int vertical_count = 0;
+    const RowPaths paths = motion.FillRow(
+        scratch.xs.data(), static_cast<float>((r - k.cy) / k.fy), true_depth.ptr<float>(r), r,
+        static_cast<float>(0.5 * timing.exposure_s - row_time), cols, scratch.paths.data(),
+        vertical_count);
+    if (vertical_count > 0 && !have_column_sums) {
+      column_sums = BuildColumnSums(render_bgr, scratch.column_knots);
+      have_column_sums = true;
+    }
     std::uint8_t* o = out.ptr<std::uint8_t>(r);
     for (int c = 0; c < cols; ++c, o += 3) {
-      const float x = xs[c];
-      const float inv_z = z_row[c] > 0.0f ? 1.0f / z_row[c] : 0.0f;
-      const float flow_u =
-          fx * (inv_z * (-vx + x * vz) + x * y * wx - (1.0f + x * x) * wy + y * wz);
-      const float flow_v =
-          fy * (inv_z * (-vy + y * vz) + (1.0f + y * y) * wx - x * y * wy - x * wz);
-      const float u0 = c + flow_u * lead, v0 = r + flow_v * lead;
-      const float du = flow_u * exposure, dv = flow_v * exposure;
-      const float length_sq = du * du + dv * dv;
-      if (length_sq < 0.25f) {  // under half a pixel: one sample, at the path's middle
-        const std::uint8_t* p = pixel(std::clamp(fixed(u0 - 0.5f * du), 0, u_max),
-                                      std::clamp(fixed(v0 - 0.5f * dv), 0, v_max));
-        o[0] = p[0], o[1] = p[1], o[2] = p[2];
-        continue;
-      }
-      // Samples at the middles of `samples` equal parts of the path, each at most 1 px long.
-      const int samples = static_cast<int>(std::ceil(std::sqrt(length_sq)));
-      const float part = 1.0f / samples;
-      std::int32_t u = fixed(u0 - 0.5f * part * du), v = fixed(v0 - 0.5f * part * dv);
-      const auto step_u = static_cast<std::int32_t>(-du * part * kOne);
-      const auto step_v = static_cast<std::int32_t>(-dv * part * kOne);
-      const std::int32_t u_end = u + step_u * (samples - 1), v_end = v + step_v * (samples - 1);
-      const bool inside = std::min(u, u_end) >= 0 && std::max(u, u_end) <= u_max &&
-                          std::min(v, v_end) >= 0 && std::max(v, v_end) <= v_max;
-      int sum0 = 0, sum1 = 0, sum2 = 0;
-      if (inside) {
-        for (int j = 0; j < samples; ++j, u += step_u, v += step_v) {
-          const std::uint8_t* p = pixel(u, v);
-          sum0 += p[0], sum1 += p[1], sum2 += p[2];
-        }
-      } else {
-        for (int j = 0; j < samples; ++j, u += step_u, v += step_v) {
-          const std::uint8_t* p = pixel(std::clamp(u, 0, u_max), std::clamp(v, 0, v_max));
-          sum0 += p[0], sum1 += p[1], sum2 += p[2];
-        }
-      }
-      o[0] = static_cast<std::uint8_t>(sum0 * part + 0.5f);
-      o[1] = static_cast<std::uint8_t>(sum1 * part + 0.5f);
-      o[2] = static_cast<std::uint8_t>(sum2 * part + 0.5f);
+      const LineSums& sums = paths.vertical[c] != 0.0f ? column_sums : row_sums;
+      StorePixel(MeanAlongPath(sums, paths, c), c + 1 < cols, o);
     }
   }
 }

@@ -46,13 +46,17 @@ struct ShutterTiming {
 
 /// The render as the sensor integrates it: pixel q of row r averages the render along
 /// q - flow(q) s for s over the row's exposure interval (relative to the frame's time), with
-/// flow(q) = ImageVelocity at q's true depth. The path is cut into ceil(length) equal parts
-/// (at most 1 px each) and sampled at their middles (nearest pixels), so an edge moving L px
-/// during the exposure becomes a ramp L px wide; samples outside the image take the nearest
-/// border pixel. A path under half a pixel is one sample at its middle.
+/// flow(q) = ImageVelocity at q's true depth (depths under 1 mm count as 1 mm). The render is
+/// taken as constant over each pixel and extended beyond the image by its border pixels, and
+/// the path's integral is exact: running sums along the rows (or, for a path that moves more
+/// in v than in u, down the columns) give each run of the path between two line crossings as a
+/// difference of two sums, whatever its length. An edge moving L px during the exposure so
+/// becomes a linear ramp L px wide. Paths under half a pixel along their major axis are
+/// sampled at the middle of each run instead (within half a pixel of exact).
 /// `render_bgr`: CV_8UC3, linear in the light; `true_depth`: CV_32FC1 planar depth [m] of the
-/// same size, 0 where nothing was hit. Writes CV_8UC3 into `out` (not `render_bgr`'s buffer).
-/// Throws std::invalid_argument for other types or sizes.
+/// same size, 0 where nothing was hit. Writes CV_8UC3 into `out` (not `render_bgr`'s buffer),
+/// rounded half up. Throws std::invalid_argument for other types or sizes and for a twist or
+/// timing that is not finite.
 void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
                        const CameraIntrinsics& k, const CameraTwist& twist,
                        const ShutterTiming& timing, cv::Mat& out);

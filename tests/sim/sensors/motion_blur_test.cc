@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
@@ -98,6 +99,75 @@ TEST(MotionBlurTest, MovingCheckerboardEdgesWidenByTheMotion) {
   }
 }
 
+// The exposure by brute force: the mean of `samples` nearest-pixel samples (border pixels
+// extended) along each pixel's path, in double precision.
+cv::Mat BruteForceExposure(const cv::Mat& render, const cv::Mat& depth, const CameraIntrinsics& k,
+                           const CameraTwist& twist, const ShutterTiming& timing, int samples) {
+  cv::Mat out(render.size(), CV_8UC3);
+  for (int r = 0; r < render.rows; ++r) {
+    const double row_time = (r - 0.5 * (render.rows - 1)) * timing.row_readout_s;
+    for (int c = 0; c < render.cols; ++c) {
+      const Eigen::Vector2d flow = ImageVelocity(k, twist, c, r, depth.at<float>(r, c));
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int j = 0; j < samples; ++j) {
+        const double s = row_time + timing.exposure_s * ((j + 0.5) / samples - 0.5);
+        const int u = std::clamp(static_cast<int>(std::floor(c - flow.x() * s + 0.5)), 0,
+                                 render.cols - 1);
+        const int v = std::clamp(static_cast<int>(std::floor(r - flow.y() * s + 0.5)), 0,
+                                 render.rows - 1);
+        const cv::Vec3b p = render.at<cv::Vec3b>(v, u);
+        sum += Eigen::Vector3d(p[0], p[1], p[2]);
+      }
+      for (int ch = 0; ch < 3; ++ch) {
+        out.at<cv::Vec3b>(r, c)[ch] = static_cast<std::uint8_t>(std::lround(sum[ch] / samples));
+      }
+    }
+  }
+  return out;
+}
+
+TEST(MotionBlurTest, MatchesTheIntegralAlongEveryPath) {
+  // A small camera, a textured render (smooth stripes in each channel) and two planes with an
+  // edge between them and a few pixels with no return; a twist with every component and a
+  // long exposure, so that paths run several pixels in every direction, across rows and out
+  // of the image.
+  CameraIntrinsics k;
+  k.width_px = 64, k.height_px = 48, k.fx = k.fy = 61.5, k.cx = 31.5, k.cy = 23.5;
+  cv::Mat render(k.height_px, k.width_px, CV_8UC3);
+  cv::Mat depth(k.height_px, k.width_px, CV_32FC1);
+  for (int r = 0; r < k.height_px; ++r) {
+    for (int c = 0; c < k.width_px; ++c) {
+      render.at<cv::Vec3b>(r, c) = cv::Vec3b(static_cast<std::uint8_t>(128 + 100 * std::sin(0.5 * c)),
+                                             static_cast<std::uint8_t>(128 + 100 * std::cos(0.4 * r)),
+                                             static_cast<std::uint8_t>((7 * c + 11 * r) % 256));
+      depth.at<float>(r, c) = (r * 7 + c * 3) % 97 == 0 ? 0.0f : (c < 30 ? 1.0f : 2.5f);
+    }
+  }
+  const CameraTwist twist{Eigen::Vector3d(0.4, -0.3, 0.5), Eigen::Vector3d(0.3, -0.5, 0.8)};
+  const ShutterTiming timing{0.2, 2e-3};
+  cv::Mat out;
+  IntegrateExposure(render, depth, k, twist, timing, out);
+  const cv::Mat reference = BruteForceExposure(render, depth, k, twist, timing, 20000);
+  // Paths at least half a pixel wide are integrated exactly: the reference's 20000 samples
+  // leave it within 0.02 DN, so the two round alike or one apart. Narrower ones are sampled
+  // once per row they cross, within half a pixel of the exact path.
+  int wide = 0;
+  for (int r = 0; r < k.height_px; ++r) {
+    for (int c = 0; c < k.width_px; ++c) {
+      const Eigen::Vector2d flow = ImageVelocity(k, twist, c, r, depth.at<float>(r, c));
+      if (std::fabs(flow.x()) * timing.exposure_s < 0.55) continue;  // beside the float edge
+      ++wide;
+      for (int ch = 0; ch < 3; ++ch) {
+        ASSERT_LE(std::abs(out.at<cv::Vec3b>(r, c)[ch] - reference.at<cv::Vec3b>(r, c)[ch]), 1)
+            << "pixel (" << c << ", " << r << ") channel " << ch;
+      }
+    }
+  }
+  EXPECT_GT(wide, k.width_px * k.height_px / 2);
+  // Every pixel, narrow paths included, on average within a fraction of a grey level.
+  EXPECT_LT(cv::norm(out, reference, cv::NORM_L1) / (3.0 * out.total()), 1.0);
+}
+
 TEST(MotionBlurTest, RollingShutterShiftsEachRowByItsReadoutTime) {
   const CameraIntrinsics k;
   const cv::Mat render = Checkerboard(k);
@@ -167,7 +237,7 @@ TEST(MotionBlurTest, CameraTwistOnABodyAddsTheLeverArm) {
   EXPECT_NEAR((twist.w_WC_C - Eigen::Vector3d(0.0, -1.0, 0.0)).norm(), 0.0, 1e-12);
 }
 
-TEST(MotionBlurTest, RejectsMismatchedImages) {
+TEST(MotionBlurTest, RejectsMismatchedImagesAndMotionThatIsNotFinite) {
   const CameraIntrinsics k;
   const cv::Mat render(480, 640, CV_8UC3, cv::Scalar::all(0));
   const cv::Mat depth(240, 320, CV_32FC1, cv::Scalar(1.0f));
@@ -176,6 +246,13 @@ TEST(MotionBlurTest, RejectsMismatchedImages) {
                std::invalid_argument);
   EXPECT_THROW(IntegrateExposure(cv::Mat(480, 640, CV_8UC1), cv::Mat(480, 640, CV_32FC1), k,
                                  CameraTwist{}, ShutterTiming{}, out),
+               std::invalid_argument);
+  const cv::Mat full_depth(480, 640, CV_32FC1, cv::Scalar(1.0f));
+  const CameraTwist not_finite{Eigen::Vector3d(NAN, 0.0, 0.0), Eigen::Vector3d::Zero()};
+  EXPECT_THROW(IntegrateExposure(render, full_depth, k, not_finite, ShutterTiming{}, out),
+               std::invalid_argument);
+  EXPECT_THROW(IntegrateExposure(render, full_depth, k, CameraTwist{}, ShutterTiming{INFINITY, 0.0},
+                                 out),
                std::invalid_argument);
 }
 
