@@ -296,8 +296,10 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
 void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
                   float* right_x, float* out, std::uint8_t* fate) {
   for (int c = 0; c < n; ++c) {
-    // No return: +infinity, so that it never covers anything.
-    right_x[c] = z[c] > 0.0f ? xs[c] + shift / z[c] : std::numeric_limits<float>::infinity();
+    // No return: +infinity, so that it never covers anything. The division is done for every
+    // pixel and its result selected, so that the loop vectorises.
+    const float seen_at = xs[c] + shift / z[c];
+    right_x[c] = z[c] > 0.0f ? seen_at : std::numeric_limits<float>::infinity();
   }
   float covered_from = std::numeric_limits<float>::infinity();
   for (int c = n - 1; c >= 0; --c) {

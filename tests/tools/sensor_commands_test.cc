@@ -97,6 +97,10 @@ TEST(SensorCommandsTest, BenchSensorsReportsTheMedians) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("camera + depth"));
   EXPECT_THAT(r.output, HasSubstr("met"));
+  const auto pitching = RunDve("bench sensors --frames 1 --target-ms 100000 --pitch-rate 11.5");
+  EXPECT_EQ(pitching.exit_code, 0) << pitching.output;
+  EXPECT_THAT(pitching.output, HasSubstr("pitch 11.5 deg/s"));
+  EXPECT_EQ(RunDve("bench sensors --pitch-rate fast").exit_code, 2);
 }
 
 TEST(SensorCommandsTest, HelpWorks) {

@@ -44,7 +44,13 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 100000));
   command->add_option("--target-ms", *target_ms,
                       "Exit 1 when the median exposure + camera + depth time exceeds this [ms]");
-  command->callback([frames, target_ms, &exit_code] {
+  auto pitch_rate_deg_s = std::make_shared<double>(0.0);
+  command
+      ->add_option("--pitch-rate", *pitch_rate_deg_s,
+                   "Also pitch the camera at this rate [deg/s] (about its x axis): paths then "
+                   "run across rows and down columns, as in a flight that rocks")
+      ->check(CLI::Range(-3600.0, 3600.0));
+  command->callback([frames, target_ms, pitch_rate_deg_s, &exit_code] {
     cv::setNumThreads(1);
     // The input: one render of the default scenario (the dark room from the start pose).
     Scenario scenario;
@@ -67,7 +73,9 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
     const CameraTimingConfig& timing = scenario.sensors.camera_timing;
     const ShutterTiming shutter{timing.motion_blur ? scenario.sensors.camera.exposure_s : 0.0,
                                 timing.row_readout_s};
-    const CameraTwist flying{Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d(0.0, 0.2, 0.0)};
+    const double pitch_rad_s = *pitch_rate_deg_s * 3.14159265358979323846 / 180.0;
+    const CameraTwist flying{Eigen::Vector3d(0.5, 0.0, 0.0),
+                             Eigen::Vector3d(pitch_rad_s, 0.2, 0.0)};
     RandomStream camera_stream(1, "camera"), depth_stream(1, "depth"), baseline_stream(1, "base");
     std::vector<double> exposure_ms, camera_ms, depth_ms, total_ms, baseline_ms, wall_ms;
     cv::Mat noise(truth.size(), CV_32FC1);
@@ -98,8 +106,9 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
     const double total = MedianMs(total_ms), baseline = MedianMs(baseline_ms);
     std::printf("sensors: %d frames of %dx%d (a render of the dark room), one thread, median CPU time\n",
                 *frames, render.cols, render.rows);
-    std::printf("  exposure       %7.3f ms  (blur and rolling shutter, 0.5 m/s and 0.2 rad/s)\n",
-                MedianMs(exposure_ms));
+    std::printf("  exposure       %7.3f ms  (blur and rolling shutter, 0.5 m/s and 0.2 rad/s, pitch "
+                "%.3g deg/s)\n",
+                MedianMs(exposure_ms), *pitch_rate_deg_s);
     std::printf("  camera model   %7.3f ms\n", MedianMs(camera_ms));
     std::printf("  depth model    %7.3f ms\n", MedianMs(depth_ms));
     std::printf("  exposure + camera + depth %.3f ms  (target <= %.3g ms: %s)\n", total, *target_ms,
