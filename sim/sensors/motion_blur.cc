@@ -30,7 +30,7 @@ inline float Cut(float px) { return std::min(std::max(px, -kMaxPathPx), kMaxPath
 // Paths at least this long along their major axis [px] are integrated exactly from the line
 // sums; shorter ones are sampled once per line they cross, where the sums' float fractions
 // would lose precision in the division by the length.
-constexpr float kExactWidthPx = 0.5f;
+constexpr float kExactLengthPx = 0.5f;
 
 /// Running sums of the render along its rows or its columns (lines): knot i of a line holds
 /// the sum of its pixels 0 .. i-1 (exact, int32), so a line's integral between any two
@@ -120,7 +120,7 @@ struct RowPaths {
   const float* d_along;
   const float* d_across;
   const float* along_per_across;  ///< d_along / d_across (only used where d_across > 0)
-  const float* inv_d_along;       ///< 1 / d_along, 0 when |d_along| < kExactWidthPx (narrow)
+  const float* inv_d_along;       ///< 1 / d_along, 0 when |d_along| < kExactLengthPx (narrow)
   const float* vertical;          ///< 1 where the major axis is the columns, else 0
 };
 
@@ -221,7 +221,7 @@ class ImageMotion {
       dt = back ? -dt : dt;
       along_out[c] = s, across_out[c] = t, d_along_out[c] = ds, d_across_out[c] = dt;
       along_per_across_out[c] = dt > 0.0f ? ds / dt : 0.0f;
-      inv_d_along_out[c] = std::fabs(ds) >= kExactWidthPx ? 1.0f / ds : 0.0f;
+      inv_d_along_out[c] = std::fabs(ds) >= kExactLengthPx ? 1.0f / ds : 0.0f;
       vertical_out[c] = vertical ? 1.0f : 0.0f;
       vertical_count += vertical;
     }
