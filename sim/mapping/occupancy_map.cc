@@ -1,10 +1,13 @@
 #include "sim/mapping/occupancy_map.h"
 
+#include <fcntl.h>
 #include <octomap/OcTree.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -14,16 +17,37 @@
 namespace dve::mapping {
 namespace {
 
-// liboctomap reports " done." on std::cout as it serialises; a run's stdout is the user's.
-class StdoutSilenced {
+// Debian's liboctomap is built with its debug output on: serialising prints " done." to C's
+// stderr (fd 2, not std::cerr). A run's terminal is the user's, so both standard descriptors
+// point at /dev/null for the call (a run has one thread); a failed write is still reported:
+// WriteBinary throws.
+class OctomapChatterSilenced {
  public:
-  StdoutSilenced() : user_stdout_(std::cout.rdbuf(nullptr)) {}
-  ~StdoutSilenced() { std::cout.rdbuf(user_stdout_); }
-  StdoutSilenced(const StdoutSilenced&) = delete;
-  StdoutSilenced& operator=(const StdoutSilenced&) = delete;
+  OctomapChatterSilenced() {
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (null_fd < 0) return;  // nothing to silence with: the chatter stays
+    for (const int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+      saved_[fd] = ::dup(fd);
+      if (saved_[fd] >= 0) ::dup2(null_fd, fd);
+    }
+    ::close(null_fd);
+  }
+  ~OctomapChatterSilenced() {
+    std::fflush(nullptr);
+    for (const int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+      if (saved_[fd] < 0) continue;
+      ::dup2(saved_[fd], fd);
+      ::close(saved_[fd]);
+    }
+  }
+  OctomapChatterSilenced(const OctomapChatterSilenced&) = delete;
+  OctomapChatterSilenced& operator=(const OctomapChatterSilenced&) = delete;
 
  private:
-  std::streambuf* user_stdout_;
+  int saved_[3] = {-1, -1, -1};  // indexed by descriptor
 };
 
 // An OctoMap key as one sortable integer (three 16-bit indices).
@@ -110,7 +134,7 @@ void OccupancyMap::WriteBinary(const std::string& path) const {
   std::ostringstream bytes;
   bool written = false;
   {
-    const StdoutSilenced quiet;
+    const OctomapChatterSilenced quiet;
     written = tree_->writeBinaryConst(bytes);
   }
   if (!written) {

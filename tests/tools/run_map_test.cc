@@ -17,6 +17,7 @@ namespace dve {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::RunDve;
 using testing::WriteTemporaryFile;
 
@@ -50,6 +51,8 @@ TEST(RunMapTest, TwoRunsOfOneSeedWriteByteIdenticalMapsAndScoreThem) {
     ASSERT_EQ(result.exit_code, 0) << result.output;
     EXPECT_THAT(result.output, HasSubstr("PASS map_accuracy_p90_max_m"));
     EXPECT_THAT(result.output, HasSubstr("map time: fusing"));
+    // liboctomap's serialiser prints " done." unless silenced; the terminal is the user's.
+    EXPECT_THAT(result.output, Not(HasSubstr(" done.")));
     for (std::size_t f = 0; f < std::size(kMapFiles); ++f) {
       const std::string path = out + "/" + kMapFiles[f];
       ASSERT_TRUE(std::filesystem::exists(path)) << path;
