@@ -4,7 +4,7 @@
 find_package(OpenSSL REQUIRED)
 add_library(dve_dataset dataset.cc dataset_files.cc manifest.cc text_table.cc file_frames.cc exact_depth.cc
   euroc_writer.cc tum_writer.cc rosbag_writer.cc euroc_reader.cc tum_reader.cc rosbag_reader.cc
-  export_scenario.cc replay.cc)
+  export_scenario.cc export_benchmark.cc replay.cc)
 target_include_directories(dve_dataset PUBLIC ${PROJECT_SOURCE_DIR})
 # Debian's rosbag_storage (ROS 1) needs these headers of its ROS 2 pluginlib beyond
 # /usr/include (research: rosbag_from_debian.md).

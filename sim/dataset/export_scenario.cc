@@ -73,10 +73,6 @@ nlohmann::ordered_json Vector(const Eigen::Vector3d& v) { return {v.x(), v.y(), 
 }  // namespace
 
 ExportSummary ExportScenario(const Scenario& scenario, const ExportOptions& options) {
-  if (scenario.control.feedback != "estimate") {
-    throw DatasetError(scenario.name + ": a dataset holds what the onboard sensors produce, and "
-                       "only estimator runs have them: set control.feedback: estimate");
-  }
   const auto start = WallClock::now();
   StagedDirectory out(options.out, kManifestFile);
   const std::filesystem::path& dir = out.staging();
@@ -126,7 +122,7 @@ ExportSummary ExportScenario(const Scenario& scenario, const ExportOptions& opti
 
   cv::setNumThreads(1);  // determinism, as in a run
   const Scenario generated = WithGeneratedRoom(scenario, dir.string());
-  const std::unique_ptr<ClosedLoop> loop = ClosedLoop::ForScenario(generated, nullptr, taps);
+  const std::unique_ptr<ClosedLoop> loop = ClosedLoop::ForRecording(generated, nullptr, taps);
   const TimeNs end_ns = SecondsToNs(scenario.duration_s);
   TimeNs next_progress_ns = kNsPerSecond;
   while (loop->now_ns() < end_ns && !loop->stopped()) {
@@ -160,6 +156,8 @@ ExportSummary ExportScenario(const Scenario& scenario, const ExportOptions& opti
   provenance["format"] = FormatName(options.format);
   provenance["scenario"] = scenario.name;
   provenance["seed"] = scenario.seed;
+  // How the data was made: with the estimator under test in the loop, or the sensors alone.
+  provenance["variant"] = loop->variant();
   provenance["time_offset_ns"] = kExportTimeOffsetNs;
   provenance["imu_samples"] = summary.imu_samples;
   provenance["frames"] = summary.frames;

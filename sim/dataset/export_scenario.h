@@ -40,8 +40,10 @@ struct ExportSummary {
 /// `options.format`: the format's files, kalibr_camchain.yaml, kalibr_imu.yaml, frames.csv
 /// (per frame: light, dark pixels, features by modality), dve_scenario.yaml, dve_export.json,
 /// and last manifest.sha256. Everything goes to `<out>.partial` and is renamed to `out` when
-/// complete. Throws DatasetError for a scenario without onboard sensors (control.feedback must
-/// be 'estimate') or a file that cannot be written; nothing is left at `out` then.
+/// complete. With control.feedback: estimate the estimator runs as in `dve run` (and its
+/// estimate flies a flight); otherwise the sensors run without one (ClosedLoop::ForRecording),
+/// and a flight flies on its true state. Throws DatasetError for a file that cannot be
+/// written; nothing is left at `out` then.
 ExportSummary ExportScenario(const Scenario& scenario, const ExportOptions& options);
 
 }  // namespace dve::dataset

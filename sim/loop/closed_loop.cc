@@ -6,6 +6,7 @@
 
 #include "estimator/core/assert.h"
 #include "estimator/core/so3.h"
+#include "sim/loop/onboard_sensing.h"
 #include "sim/loop/wall_time.h"
 
 namespace dve {
@@ -64,6 +65,40 @@ std::unique_ptr<ClosedLoop> ClosedLoop::ForScenario(const Scenario& scenario,
   return TruthFedFlight(scenario, recorder);
 }
 
+std::unique_ptr<ClosedLoop> ClosedLoop::TruthFedSensorFlight(const Scenario& scenario,
+                                                             RunRecorder* recorder,
+                                                             SensorTaps taps) {
+  std::unique_ptr<ClosedLoop> loop(
+      new ClosedLoop(scenario, "truth_fed_sensor_flight", recorder));
+  loop->PlaceAtStart();
+  loop->AttachSensing(std::move(taps));
+  loop->truth_feedback_ = std::make_unique<TruthFeedback>(loop->plant_);
+  loop->motion_ = std::make_unique<RotorFlight>(scenario, loop->plant_, *loop->truth_feedback_);
+  loop->Begin();
+  return loop;
+}
+
+std::unique_ptr<ClosedLoop> ClosedLoop::HandheldSensorPath(const Scenario& scenario,
+                                                           RunRecorder* recorder,
+                                                           SensorTaps taps) {
+  std::unique_ptr<ClosedLoop> loop(new ClosedLoop(scenario, "handheld_sensor_path", recorder));
+  loop->motion_ = std::make_unique<CarriedPath>(scenario.reference.handheld, loop->plant_);
+  loop->AttachSensing(std::move(taps));
+  loop->Begin();
+  return loop;
+}
+
+std::unique_ptr<ClosedLoop> ClosedLoop::ForRecording(const Scenario& scenario,
+                                                     RunRecorder* recorder, SensorTaps taps) {
+  if (scenario.control.feedback == "estimate") {
+    return ForScenario(scenario, recorder, std::move(taps));
+  }
+  if (scenario.reference.kind == "handheld") {
+    return HandheldSensorPath(scenario, recorder, std::move(taps));
+  }
+  return TruthFedSensorFlight(scenario, recorder, std::move(taps));
+}
+
 void ClosedLoop::PlaceAtStart() {
   const WorldConfig& world = scenario_.world;
   plant_.Reset(world.start_p_WB,
@@ -71,13 +106,20 @@ void ClosedLoop::PlaceAtStart() {
 }
 
 void ClosedLoop::AttachEstimation(SensorTaps taps) {
-  estimation_ = std::make_unique<OnboardEstimation>(scenario_, plant_, std::move(taps));
-  scenario_.estimator = estimation_->config();  // the configuration that runs is the one recorded
+  auto estimation = std::make_unique<OnboardEstimation>(scenario_, plant_, std::move(taps));
+  scenario_.estimator = estimation->config();  // the configuration that runs is the one recorded
+  estimation_ = estimation.get();
+  sensors_ = std::move(estimation);
+}
+
+void ClosedLoop::AttachSensing(SensorTaps taps) {
+  sensors_ = std::make_unique<OnboardSensing>(scenario_, plant_, std::move(taps));
+  scenario_.estimator.filter.extrinsics = sensors_->mounting();
 }
 
 void ClosedLoop::Begin() {
   last_position_ = plant_.Truth().p_WB;
-  if (estimation_) estimation_->SenseAt(clock_.now_ns(), timing_, summary_, recorder_);
+  if (sensors_) sensors_->SenseAt(clock_.now_ns(), timing_, summary_, recorder_);
   ControlAndRecord();
   timing_ = LoopTiming{};  // Run() is timed; the start (and its first render) is not
 }
@@ -112,8 +154,8 @@ std::string ClosedLoop::Wiring() const {
   out << scenario_.world.vehicle << " ";
   out << "(" << plant_.MassKg() << " kg, " << plant_.RotorCount() << " rotors)\n";
   out << motion_->PlantWiring(r);
-  out << (estimation_ ? estimation_->Wiring(scenario_)
-                      : std::string("  2. sensors    none in this variant\n"));
+  out << (sensors_ ? sensors_->Wiring(scenario_)
+                   : std::string("  2. sensors    none in this variant\n"));
   out << motion_->ControlWiring(scenario_);
   out << "  4. recorder   " << r.control_hz << " Hz  "
       << (recorder_ ? recorder_->directory() : std::string("(not recording)")) << "\n";
@@ -150,8 +192,8 @@ void ClosedLoop::Step() {
   DVE_DEMAND(plant_.time_ns() == clock_.now_ns());
   timing_.physics_s += SecondsSince(physics_start);
 
-  // 2. Sensors into the estimator.
-  if (estimation_) estimation_->SenseAt(clock_.now_ns(), timing_, summary_, recorder_);
+  // 2. Sensors into the estimator (or the taps).
+  if (sensors_) sensors_->SenseAt(clock_.now_ns(), timing_, summary_, recorder_);
 
   // 3 and 4.
   ControlAndRecord();

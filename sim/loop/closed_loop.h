@@ -10,6 +10,7 @@
 #include "sim/loop/loop_timing.h"
 #include "sim/loop/motion_stage.h"
 #include "sim/loop/onboard_estimation.h"
+#include "sim/loop/sensor_stage.h"
 #include "sim/loop/run_recorder.h"
 #include "sim/loop/state_feedback.h"
 #include "sim/physics/plant.h"
@@ -21,8 +22,9 @@ namespace dve {
 ///   1. the motion stage moves the plant one tick: a flight applies the command held from the
 ///      last control tick through the attitude loop and steps MuJoCo (RotorFlight); a unit
 ///      carried by hand is placed on its path (CarriedPath);
-///   2. where an estimator runs, the onboard sensors fire on their own schedules into it
-///      (OnboardEstimation); the truth-fed flight has no sensors in the loop;
+///   2. the onboard sensors fire on their own schedules into the estimator (OnboardEstimation)
+///      or, recording without one, into taps alone (OnboardSensing); the plain truth-fed
+///      flight has no sensors in the loop;
 ///   3. a flight's position controller fires at its rate, reads only the feedback (the truth
 ///      or the estimate), and its command is held from the next tick on (one tick of command
 ///      delay);
@@ -49,6 +51,19 @@ class ClosedLoop {
   /// `taps` see the sensors of the variants that have them.
   static std::unique_ptr<ClosedLoop> ForScenario(const Scenario& scenario,
                                                  RunRecorder* recorder, SensorTaps taps = {});
+
+  /// The truth-fed flight with the onboard sensors running into `taps` and no estimator:
+  /// what a benchmark sequence records, so that its flight cannot depend on the estimator.
+  static std::unique_ptr<ClosedLoop> TruthFedSensorFlight(const Scenario& scenario,
+                                                          RunRecorder* recorder,
+                                                          SensorTaps taps);
+  /// The hand-held path with the onboard sensors running into `taps` and no estimator.
+  static std::unique_ptr<ClosedLoop> HandheldSensorPath(const Scenario& scenario,
+                                                        RunRecorder* recorder, SensorTaps taps);
+  /// The variant a dataset records: the scenario's own where an estimator runs
+  /// (control.feedback: estimate), else its motion with the sensors into `taps` alone.
+  static std::unique_ptr<ClosedLoop> ForRecording(const Scenario& scenario,
+                                                  RunRecorder* recorder, SensorTaps taps);
 
   ~ClosedLoop();
 
@@ -94,6 +109,9 @@ class ClosedLoop {
   void PlaceAtStart();
   /// Stage 2 for the variants with an estimator; the scenario records its configuration.
   void AttachEstimation(SensorTaps taps);
+  /// Stage 2 for the variants that record the sensors without an estimator; the scenario
+  /// records the model's mounting as the estimator's extrinsics (what replay then uses).
+  void AttachSensing(SensorTaps taps);
   /// Stages 2-4 at t = 0, so that the first command and sample exist before the first tick.
   void Begin();
   void ControlAndRecord();  // stages 3 and 4 at the present tick
@@ -109,7 +127,8 @@ class ClosedLoop {
   Schedule control_schedule_;
   TimeNs end_ns_;
 
-  std::unique_ptr<OnboardEstimation> estimation_;  // stage 2, where an estimator runs
+  std::unique_ptr<SensorStage> sensors_;  // stage 2, where sensors run
+  OnboardEstimation* estimation_ = nullptr;  // the same stage, where it feeds an estimator
   std::unique_ptr<TruthFeedback> truth_feedback_;  // what a truth-fed flight reads
   std::unique_ptr<MotionStage> motion_;            // stages 1 and 3
 

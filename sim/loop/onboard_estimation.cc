@@ -2,32 +2,13 @@
 
 #include <sstream>
 
-#include "estimator/core/so3.h"
 #include "sim/loop/wall_time.h"
 
 namespace dve {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
-
-double Degrees(double rad) { return rad / kDegToRad; }
-
-// The estimator's extrinsics from the vehicle model at its present pose: C and B in I.
-FilterExtrinsicsConfig ModelExtrinsics(const TruthState& truth, const Eigen::Isometry3d& X_WC) {
-  const Eigen::Matrix3d R_IW = truth.q_WI.conjugate().toRotationMatrix();
-  FilterExtrinsicsConfig e;
-  e.p_IC_m = R_IW * (X_WC.translation() - truth.p_WI);
-  e.rpy_IC_deg = so3::ToRollPitchYaw(Eigen::Quaterniond(R_IW * X_WC.linear())).unaryExpr(&Degrees);
-  e.p_IB_m = R_IW * (truth.p_WB - truth.p_WI);
-  e.rpy_IB_deg =
-      so3::ToRollPitchYaw(Eigen::Quaterniond(R_IW * truth.q_WB.toRotationMatrix()))
-          .unaryExpr(&Degrees);
-  return e;
-}
-
-EstimatorConfig WithModelExtrinsics(EstimatorConfig config, const Plant& plant,
-                                    const OnboardSensors& sensors) {
-  config.filter.extrinsics = ModelExtrinsics(plant.Truth(), sensors.CameraPose());
+EstimatorConfig WithModelExtrinsics(EstimatorConfig config, const OnboardSensors& sensors) {
+  config.filter.extrinsics = sensors.Mounting();
   return config;
 }
 
@@ -36,7 +17,7 @@ EstimatorConfig WithModelExtrinsics(EstimatorConfig config, const Plant& plant,
 OnboardEstimation::OnboardEstimation(const Scenario& scenario, Plant& plant, SensorTaps taps)
     : plant_(plant),
       sensors_(scenario, plant),
-      feedback_(WithModelExtrinsics(scenario.estimator, plant, sensors_)),
+      feedback_(WithModelExtrinsics(scenario.estimator, sensors_)),
       imu_schedule_("imu", scenario.rates.imu_period_ns()),
       camera_schedule_("camera", scenario.rates.camera_period_ns()),
       taps_(std::move(taps)) {

@@ -15,19 +15,12 @@
 #include "sim/loop/loop_timing.h"
 #include "sim/loop/onboard_sensors.h"
 #include "sim/loop/run_recorder.h"
+#include "sim/loop/sensor_stage.h"
 #include "sim/loop/track_audit.h"
 #include "sim/physics/plant.h"
 #include "sim/scenario/scenario_config.h"
 
 namespace dve {
-
-/// One camera frame as the estimator-fed loop saw it.
-struct FrameRecord {
-  EstimatorUpdateReport update;   ///< detected / matched / gated / used by modality
-  double mean_grey = 0.0;         ///< mean grey of the image the estimator saw [8-bit DN]
-  double render_mean_grey = 0.0;  ///< mean grey of the render before the camera model [DN]
-  TrackAuditStats audit;          ///< tracked features against their true landmarks
-};
 
 /// One camera frame's depth and the camera poses it was seen from, for map building
 /// (estimator runs only, sim/mapping).
@@ -42,21 +35,11 @@ struct DepthObservation {
   bool estimate_diverged = false;  ///< the estimator has declared divergence (it stopped)
 };
 
-/// Taps on what the onboard sensors produce, exactly as the estimator receives it (for dataset
-/// export, sim/dataset). Given at construction, so that the samples of t = 0 are seen too.
-struct SensorTaps {
-  /// Every IMU sample, with the plant's truth at its tick.
-  std::function<void(const ImuReading&, const TruthState&)> imu;
-  /// Every camera frame after the estimator's update: the frame, its record (light, update
-  /// report) and the front end's detections.
-  std::function<void(const RgbdFrame&, const FrameRecord&, const FeatureList& detections)> camera;
-};
-
 /// Stage 2 of the closed loop where an estimator runs: the onboard sensors fire on their own
 /// schedules (the IMU model at rates.imu_hz into Estimator::AddImu; at rates.camera_hz the
 /// render through the low-light camera and D435 depth models into the front end and the
 /// filter). The estimator's estimate is the feedback a flight's controller reads.
-class OnboardEstimation {
+class OnboardEstimation : public SensorStage {
  public:
   /// Mounts the sensors on `plant` (which must outlive this) and starts the estimator from the
   /// plant's present truth. The estimator runs with `scenario.estimator`, its extrinsics
@@ -66,6 +49,7 @@ class OnboardEstimation {
 
   /// The estimator's configuration as it runs.
   const EstimatorConfig& config() const { return feedback_.config(); }
+  const FilterExtrinsicsConfig& mounting() const override { return config().filter.extrinsics; }
   const StateFeedback& feedback() const { return feedback_; }
   const Estimator& estimator() const { return feedback_.estimator(); }
   /// Every camera frame so far.
@@ -79,7 +63,8 @@ class OnboardEstimation {
 
   /// Stage 2 at `t`: each sensor whose schedule fires, into the estimator; wall time into
   /// `timing`, counts into `summary`, frames into `recorder` (when there is one).
-  void SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summary, RunRecorder* recorder);
+  void SenseAt(TimeNs t, LoopTiming& timing, LoopSummary& summary,
+               RunRecorder* recorder) override;
   /// Stage 4 at a control tick: the estimate's error into `summary` and the estimate into
   /// `recorder`.
   void Record(const TruthState& truth, LoopSummary& summary, RunRecorder* recorder) const;
@@ -88,8 +73,7 @@ class OnboardEstimation {
   /// The position error of the present estimate against `truth` [m].
   double PositionError(const TruthState& truth) const;
 
-  /// Stage 2's lines of ClosedLoop::Wiring.
-  std::string Wiring(const Scenario& scenario) const;
+  std::string Wiring(const Scenario& scenario) const override;
 
  private:
   DepthObservation ObserveDepthOf(const RgbdFrame& frame) const;

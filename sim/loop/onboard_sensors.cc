@@ -1,9 +1,17 @@
 #include "sim/loop/onboard_sensors.h"
 
+#include "estimator/core/so3.h"
 #include "sim/loop/wall_time.h"
 #include "sim/render/depth_image.h"
 
 namespace dve {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+double Degrees(double rad) { return rad / kDegToRad; }
+
+}  // namespace
 
 OnboardSensors::OnboardSensors(const Scenario& scenario, Plant& plant)
     : plant_(plant),
@@ -23,6 +31,20 @@ ImuReading OnboardSensors::SampleImu() {
   site.w_WI_I = truth.w_WI_I;
   site.a_WI_W = truth.a_WI_W;
   return imu_.Sample(site);
+}
+
+FilterExtrinsicsConfig OnboardSensors::Mounting() const {
+  const TruthState& truth = plant_.Truth();
+  const Eigen::Isometry3d X_WC = CameraPose();
+  const Eigen::Matrix3d R_IW = truth.q_WI.conjugate().toRotationMatrix();
+  FilterExtrinsicsConfig e;
+  e.p_IC_m = R_IW * (X_WC.translation() - truth.p_WI);
+  e.rpy_IC_deg = so3::ToRollPitchYaw(Eigen::Quaterniond(R_IW * X_WC.linear())).unaryExpr(&Degrees);
+  e.p_IB_m = R_IW * (truth.p_WB - truth.p_WI);
+  e.rpy_IB_deg =
+      so3::ToRollPitchYaw(Eigen::Quaterniond(R_IW * truth.q_WB.toRotationMatrix()))
+          .unaryExpr(&Degrees);
+  return e;
 }
 
 RgbdFrame OnboardSensors::CaptureRgbd(double* render_s, double* models_s) {

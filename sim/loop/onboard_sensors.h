@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "estimator/core/measurements.h"
+#include "estimator/filter/filter_config.h"
 #include "sim/physics/plant.h"
 #include "sim/random/random_stream.h"
 #include "sim/render/onboard_camera.h"
@@ -43,6 +44,9 @@ class OnboardSensors {
   const cv::Mat& last_true_depth() const { return last_true_depth_; }
   /// Pose of the colour camera's optical frame C in W.
   Eigen::Isometry3d CameraPose() const { return onboard_camera_.X_WC(); }
+  /// The vehicle model's mounting of the camera and the body in the IMU frame I (C and B in
+  /// I), from the plant's present pose: the extrinsics an estimator of this vehicle is given.
+  FilterExtrinsicsConfig Mounting() const;
 
  private:
   Plant& plant_;

@@ -7,5 +7,6 @@ target_compile_definitions(dve_scenario_config PRIVATE DVE_REPOSITORY_ROOT="${PR
 target_include_directories(dve_scenario_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_scenario_config PUBLIC dve_core dve_features dve_filter)
 
-add_library(dve_scenario yaml_archive.cc scenario_yaml.cc study_yaml.cc kalibr_calibration.cc)
+add_library(dve_scenario yaml_archive.cc scenario_yaml.cc study_yaml.cc benchmark_yaml.cc
+  kalibr_calibration.cc)
 target_link_libraries(dve_scenario PUBLIC dve_scenario_config PRIVATE yaml-cpp)

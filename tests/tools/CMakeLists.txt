@@ -50,3 +50,7 @@ dve_test(dataset_commands_test dataset_commands_test.cc LIBS yaml-cpp nlohmann_j
          LABELS scenario)
 target_compile_definitions(dataset_commands_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
 add_dependencies(dataset_commands_test dve)
+dve_test(export_benchmark_test export_benchmark_test.cc LIBS nlohmann_json::nlohmann_json
+         LABELS scenario)
+target_compile_definitions(export_benchmark_test PRIVATE DVE_BINARY="$<TARGET_FILE:dve>")
+add_dependencies(export_benchmark_test dve)

@@ -299,12 +299,75 @@ TEST(DatasetCommandsTest, AKilledExportLeavesNoDataset) {
   EXPECT_FALSE(fs::exists(out + ".partial"));
 }
 
-TEST(DatasetCommandsTest, AScenarioWithoutOnboardSensorsIsRefused) {
-  const std::string out = Fresh("ds_truth");
-  const auto r = RunDve("export scenarios/rectangle_flight_truth.yaml --format tum --out " + out);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("set control.feedback: estimate"));
-  EXPECT_FALSE(fs::exists(out));
+// Without an estimator (control.feedback: truth) the sensors run alone and the flight flies on
+// its true state: the data does not depend on the estimator's settings, as it does when the
+// estimate flies the vehicle.
+TEST(DatasetCommandsTest, ATruthFedFlightIsRecordedWithoutTheEstimator) {
+  const std::string truth_fed = kFlight + " --set control.feedback=truth";
+  const std::string gamma_one = " --set estimator.features.selection.gamma=1.0";
+  const std::string a = Export(truth_fed, "euroc", "ds_truth_fed_a");
+  const std::string b = Export(truth_fed + gamma_one, "euroc", "ds_truth_fed_b");
+  const std::string truth = "/mav0/state_groundtruth_estimate0/data.csv";
+  const std::string imu = "/mav0/imu0/data.csv";
+  ASSERT_GT(ReadText(a + truth).size(), 1000u);
+  EXPECT_TRUE(ReadText(a + truth) == ReadText(b + truth));
+  EXPECT_TRUE(ReadText(a + imu) == ReadText(b + imu));
+  EXPECT_TRUE(ReadText(a + "/mav0/cam0/data.csv") == ReadText(b + "/mav0/cam0/data.csv"));
+  EXPECT_EQ(ReadJson(a + "/dve_export.json")["variant"], "truth_fed_sensor_flight");
+  const std::string c = Export(kFlight, "euroc", "ds_estimate_fed_a");
+  const std::string d = Export(kFlight + gamma_one, "euroc", "ds_estimate_fed_b");
+  EXPECT_FALSE(ReadText(c + truth) == ReadText(d + truth));
+  EXPECT_EQ(ReadJson(c + "/dve_export.json")["variant"], "estimator_fed_flight");
+  // frames.csv: the front end's detections are counted, nothing used them.
+  std::istringstream rows(ReadText(a + "/frames.csv"));
+  std::string row;
+  std::getline(rows, row);
+  int detected = 0, used = 0, frames = 0;
+  while (std::getline(rows, row)) {
+    const std::vector<std::string> f = Fields(row);
+    ASSERT_EQ(f.size(), 11u) << row;
+    detected += std::stoi(f[5]) + std::stoi(f[6]) + std::stoi(f[7]);
+    used += std::stoi(f[8]) + std::stoi(f[9]) + std::stoi(f[10]);
+    ++frames;
+  }
+  EXPECT_EQ(frames, 16);
+  EXPECT_GT(detected, 16);
+  EXPECT_EQ(used, 0);
+  // The recorded scenario carries the vehicle model's mounting, as an estimator run's does,
+  // so a replay of it mounts the camera where it was.
+  const YAML::Node ran = YAML::LoadFile(a + "/dve_scenario.yaml");
+  const YAML::Node flown = YAML::LoadFile(c + "/dve_scenario.yaml");
+  EXPECT_EQ(YAML::Dump(ran["estimator"]["filter"]["extrinsics"]),
+            YAML::Dump(flown["estimator"]["filter"]["extrinsics"]));
+  // And replay runs the estimator on it.
+  const std::string replay = Replay(a, "euroc");
+  EXPECT_TRUE(fs::exists(replay + "/estimate.tum"));
+}
+
+// A procedural room (world.generator): the generated MJCF goes into the dataset and its
+// manifest, the recorded scenario keeps the generator, which rebuilds the same room, and the
+// round trip holds as for a fixed world.
+TEST(DatasetCommandsTest, AGeneratedRoomIsExportedWithItsMjcf) {
+  const std::string procedural =
+      "scenarios/procedural_room_handheld.yaml --set duration_s=2.0 --set render.width_px=160 "
+      "--set render.height_px=120";
+  ExpectRoundTrip(procedural, "tum");
+  const std::string& run = RunOf(procedural);
+  const std::string dataset = Export(procedural, "euroc", "ds_generated");
+  const std::string room = ReadText(dataset + "/room.xml");
+  EXPECT_THAT(room, HasSubstr("<mujoco"));
+  EXPECT_TRUE(room == ReadText(run + "/room.xml"));
+  EXPECT_THAT(ReadText(dataset + "/manifest.sha256"), HasSubstr("  room.xml\n"));
+  const YAML::Node scenario = YAML::LoadFile(dataset + "/dve_scenario.yaml");
+  EXPECT_TRUE(scenario["world"]["generator"]["enabled"].as<bool>());
+  // Rebuilt from the recorded scenario alone, the sequence has the same room and data.
+  const std::string rebuilt = Fresh("ds_generated_rebuilt");
+  const auto r = RunDve("export " + dataset + "/dve_scenario.yaml --format euroc --out " + rebuilt);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(room == ReadText(rebuilt + "/room.xml"));
+  const std::string imu = "/mav0/imu0/data.csv";
+  EXPECT_TRUE(ReadText(dataset + imu) == ReadText(rebuilt + imu));
+  EXPECT_TRUE(ReadText(dataset + "/frames.csv") == ReadText(rebuilt + "/frames.csv"));
 }
 
 }  // namespace

@@ -40,8 +40,9 @@ void AddScoreCommand(CLI::App& app, int& exit_code);
 void AddBenchFilterCommand(CLI::App& app, int& exit_code);
 void AddBenchFeaturesCommand(CLI::App& app, int& exit_code);
 void AddEvalFeaturesCommand(CLI::App& app, int& exit_code);
-/// `dve export` and `dve replay` (sim/dataset).
+/// `dve export`, `dve export-benchmark` and `dve replay` (sim/dataset).
 void AddExportCommand(CLI::App& app, int& exit_code);
+void AddExportBenchmarkCommand(CLI::App& app, int& exit_code);
 void AddReplayCommand(CLI::App& app, int& exit_code);
 
 /// The `dve bench` group, created on first use: each benchmark registers itself as

@@ -1,14 +1,16 @@
-// `dve export` (a scenario's sensor streams as a dataset) and `dve replay` (the estimator on a
-// dataset, written as a run directory).
+// `dve export` (a scenario's sensor streams as a dataset), `dve export-benchmark` (a set of them)
+// and `dve replay` (the estimator on a dataset, written as a run directory).
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "sim/dataset/export_benchmark.h"
 #include "sim/dataset/export_scenario.h"
 #include "sim/dataset/replay.h"
 #include "sim/output/atomic_file.h"
 #include "sim/scenario/scenario_yaml.h"
+#include "sim/scenario/world_config.h"
 #include "tools/dve/commands.h"
 #include "tools/dve/progress_display.h"
 
@@ -51,6 +53,43 @@ int Export(const ExportArguments& args) {
     std::printf("the run stopped early at %.2f s (%s): the dataset ends there\n", s.simulated_s,
                 s.stop_reason.c_str());
   }
+  return kExitSuccess;
+}
+
+struct ExportBenchmarkArguments {
+  std::string set_file = "scenarios/benchmarks/dark_rooms.yaml";
+  std::string format = "euroc";
+  std::string out;
+  std::vector<std::string> only;
+  std::vector<std::string> set;
+};
+
+int ExportBenchmark(const ExportBenchmarkArguments& args) {
+  const BenchmarkSetConfig set = LoadBenchmarkSetFile(ResolveRepositoryPath(args.set_file));
+  dataset::BenchmarkExportOptions options;
+  options.format = dataset::ParseFormat(args.format);
+  options.out = args.out;
+  options.only = args.only;
+  for (const std::string& assignment : args.set) {
+    options.set.push_back(ParseScenarioOverride(assignment));
+  }
+  ProgressDisplay progress("dve export-benchmark", "s simulated", 10.0);
+  options.on_sequence = [&progress](const std::string& name, int index, int count) {
+    progress.Finish();
+    std::printf("sequence %d of %d: %s\n", index, count, name.c_str());
+    std::fflush(stdout);
+  };
+  options.on_progress = [&progress](double simulated_s, double duration_s, double wall_s) {
+    progress.Update(simulated_s, duration_s, wall_s, "");
+  };
+  const dataset::BenchmarkExportSummary s = dataset::ExportBenchmark(set, options);
+  progress.Finish();
+  std::printf("exported %d sequence(s) of %s as %s into %s (%d of %zu now there; README.md and "
+              "manifest.sha256 written)\n",
+              s.exported, set.name.c_str(), args.format.c_str(), args.out.c_str(), s.in_folder,
+              set.sequences.size());
+  std::printf("%ld frames in %.2f s wall: %.1f frames written per second\n", s.frames,
+              s.export_wall_s, s.frames / s.export_wall_s);
   return kExitSuccess;
 }
 
@@ -109,6 +148,24 @@ void AddExportCommand(CLI::App& app, int& exit_code) {
   command->add_option("--set", args->set, "Set a scenario key (KEY=VALUE), as for dve run");
   command->callback([args, &exit_code] {
     exit_code = RunReportingErrors("dve export", args->scenario, [&] { return Export(*args); });
+  });
+}
+
+void AddExportBenchmarkCommand(CLI::App& app, int& exit_code) {
+  CLI::App* command = app.add_subcommand(
+      "export-benchmark", "Export the sequences of a benchmark set, each as dve export does");
+  auto args = std::make_shared<ExportBenchmarkArguments>();
+  command->add_option("set_file", args->set_file,
+                      "Benchmark set file (default scenarios/benchmarks/dark_rooms.yaml)");
+  command->add_option("--out", args->out, "Set folder (new, empty, or a set made alike)")
+      ->required();
+  command->add_option("--format", args->format, "Dataset format: euroc (default), tum or rosbag");
+  command->add_option("--only", args->only, "Export only this sequence (repeatable)");
+  command->add_option("--set", args->set,
+                      "Set a scenario key on every sequence (KEY=VALUE, repeatable)");
+  command->callback([args, &exit_code] {
+    exit_code = RunReportingErrors("dve export-benchmark", args->set_file,
+                                   [&] { return ExportBenchmark(*args); });
   });
 }
 

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   AddBenchFeaturesCommand(app, exit_code);
   AddEvalFeaturesCommand(app, exit_code);
   AddExportCommand(app, exit_code);
+  AddExportBenchmarkCommand(app, exit_code);
   AddReplayCommand(app, exit_code);
 
   try {

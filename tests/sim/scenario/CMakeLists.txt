@@ -15,3 +15,4 @@ dve_fuzz_target(study_yaml_fuzz study_yaml_fuzz.cc LIBS dve_scenario
                 SEEDS scenarios/studies/seed_robustness.yaml scenarios/studies/darkness_sweep.yaml
                       tests/data/studies/six_runs.yaml)
 dve_test(kalibr_calibration_test kalibr_calibration_test.cc LIBS dve_scenario dve_core LABELS unit)
+dve_test(benchmark_yaml_test benchmark_yaml_test.cc LIBS dve_scenario LABELS unit)
