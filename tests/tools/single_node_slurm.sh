@@ -80,6 +80,13 @@ MaxArraySize=10001
 NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus Boards=$boards SocketsPerBoard=$sockets CoresPerSocket=$cores ThreadsPerCore=$threads RealMemory=$memory State=UNKNOWN
 PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
+# slurmd initialises a cgroup plugin even though nothing here uses cgroups (proctrack/linuxproc,
+# task/none). Where /sys/fs/cgroup has nothing mounted (a chroot given /sys without its
+# submounts, as a fresh-root check makes) autodetection fails and slurmd exits; the v1 plugin
+# initialises without it.
+if ! mountpoint -q /sys/fs/cgroup; then
+  echo "CgroupPlugin=cgroup/v1" > "$dir/cgroup.conf"
+fi
 export SLURM_CONF=$dir/slurm.conf
 slurmctld -f "$SLURM_CONF"
 slurmd -f "$SLURM_CONF"
