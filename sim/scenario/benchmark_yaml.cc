@@ -38,7 +38,8 @@ class BenchmarkSetReader {
     }
     std::set<std::string> seen;
     for (const auto& entry : root) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, "", key)) continue;
       if (!seen.insert(key).second) {
         Fail(entry.first, key, "duplicate key");
       } else if (key == "name") {
@@ -102,7 +103,8 @@ class BenchmarkSetReader {
     }
     std::set<std::string> seen;
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, path, key)) continue;
       const std::string key_path = path + "." + key;
       if (!seen.insert(key).second) {
         Fail(entry.first, key_path, "duplicate key");
@@ -136,7 +138,8 @@ class BenchmarkSetReader {
     }
     std::set<std::string> seen;
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, path, key)) continue;
       if (!seen.insert(key).second) {
         Fail(entry.first, path + "." + key, "duplicate key");
       } else {
@@ -144,6 +147,14 @@ class BenchmarkSetReader {
       }
     }
     return overrides;
+  }
+
+  // The text of a mapping key; a list or mapping as a key is reported, and the entry skipped.
+  bool Key(const YAML::Node& key_node, const std::string& parent, std::string& key) {
+    std::string problem;
+    if (yaml::ReadKey(key_node, key, problem)) return true;
+    Fail(key_node, parent, problem);
+    return false;
   }
 
   void Fail(const YAML::Node& node, const std::string& path, const std::string& problem) {

@@ -27,7 +27,8 @@ class StudyReader {
                                                    "criteria", "run_timeout_s"};
     std::set<std::string> seen;
     for (const auto& entry : root) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, "", key)) continue;
       if (!seen.insert(key).second) {
         Fail(entry.first, key, "duplicate key");
         continue;
@@ -108,6 +109,14 @@ class StudyReader {
     return true;
   }
 
+  // The text of a mapping key; a list or mapping as a key is reported, and the entry skipped.
+  bool Key(const YAML::Node& key_node, const std::string& parent, std::string& key) {
+    std::string problem;
+    if (yaml::ReadKey(key_node, key, problem)) return true;
+    Fail(key_node, parent, problem);
+    return false;
+  }
+
   void Fail(const YAML::Node& node, const std::string& path, const std::string& problem) {
     const int line = node.IsDefined() ? yaml::LineOf(node) : 1;
     problems_.push_back(file_ + ":" + std::to_string(line) + ": " +
@@ -172,7 +181,8 @@ class StudyReader {
     std::uint64_t from = 0, to = 0;
     bool have_from = false, have_to = false;
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, "seeds", key)) continue;
       if (key == "from") {
         have_from = Scalar(entry.second, "seeds.from", from);
       } else if (key == "to") {
@@ -205,7 +215,8 @@ class StudyReader {
     }
     std::set<std::string> seen;
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, path, key)) continue;
       const std::string key_path = path + "." + key;
       if (!seen.insert(key).second) {
         Fail(entry.first, key_path, "duplicate key");
@@ -232,7 +243,8 @@ class StudyReader {
       return;
     }
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, "criteria", key)) continue;
       if (key == "success_rate_min") {
         if (Scalar(entry.second, "criteria.success_rate_min", study.success_rate_min) &&
             !(study.success_rate_min >= 0.0 && study.success_rate_min <= 1.0)) {

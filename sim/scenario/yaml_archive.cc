@@ -145,6 +145,19 @@ bool ReadScalar(const YAML::Node& node, bool& value, std::string& problem) {
   return false;
 }
 
+bool ReadKey(const YAML::Node& key_node, std::string& key, std::string& problem) {
+  if (key_node.IsNull()) {
+    key = "null";
+    return true;
+  }
+  if (!key_node.IsScalar()) {
+    problem = std::string("keys must be names, got a key that is ") + KindOf(key_node);
+    return false;
+  }
+  key = key_node.Scalar();
+  return true;
+}
+
 bool ReadScalar(const YAML::Node& node, std::string& value, std::string& problem) {
   if (!node.IsScalar()) {
     problem = std::string("expected a string, got ") + KindOf(node);

@@ -45,6 +45,9 @@ const char* KindOf(const YAML::Node& node);
 /// The closest of `candidates` to `key` by edit distance, or "" when none is close.
 std::string ClosestKey(const std::string& key, const std::vector<std::string>& candidates);
 
+/// A mapping key as its text (a null key reads as "null", as yaml-cpp spells it); false, with
+/// `problem`, for a key that is itself a list or a mapping (YAML's `? [a, b]: x`).
+bool ReadKey(const YAML::Node& key_node, std::string& key, std::string& problem);
 bool ReadScalar(const YAML::Node& node, double& value, std::string& problem);
 bool ReadScalar(const YAML::Node& node, bool& value, std::string& problem);
 bool ReadScalar(const YAML::Node& node, std::string& value, std::string& problem);

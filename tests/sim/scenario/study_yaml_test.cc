@@ -85,6 +85,9 @@ TEST(StudyYamlTest, UnknownMissingAndOutOfRangeKeysAreNamedWithTheirLine) {
   EXPECT_THAT(ErrorOf(std::string(kBase) + "seeds: [1]\nsweeps: {}\n"),
               HasSubstr("sweeps: unknown key (did you mean 'sweep'?)"));
   EXPECT_THAT(ErrorOf("name: s\n  bad: [\n"), HasSubstr("malformed YAML"));
+  // A list as a key (YAML's `?`) was an uncaught yaml-cpp conversion error (found by fuzzing).
+  EXPECT_THAT(ErrorOf(std::string(kBase) + "seeds: [1]\nset:\n  ? [a, b]\n  : 1\n"),
+              HasSubstr(":5: set: keys must be names, got a key that is a list"));
 }
 
 TEST(StudyYamlTest, ASweepValueTheScenarioRefusesFailsBeforeAnythingRuns) {
