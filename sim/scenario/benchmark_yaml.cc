@@ -6,6 +6,7 @@
 #include "sim/scenario/benchmark_config.h"
 #include "sim/scenario/world_config.h"
 #include "sim/scenario/yaml_archive.h"
+#include "sim/scenario/yaml_problem_list.h"
 
 namespace dve {
 namespace {
@@ -25,9 +26,9 @@ std::string FlowYaml(const YAML::Node& value) {
 }
 
 // Reads one benchmark set document, collecting every problem before throwing.
-class BenchmarkSetReader {
+class BenchmarkSetReader : yaml::ProblemList {
  public:
-  explicit BenchmarkSetReader(std::string file) : file_(std::move(file)) {}
+  using ProblemList::ProblemList;
 
   BenchmarkSetConfig Read(const YAML::Node& root) {
     BenchmarkSetConfig set;
@@ -57,7 +58,7 @@ class BenchmarkSetReader {
     if (seen.count("name") && !IsIdentifier(set.name)) {
       Fail(root["name"], "name", "may hold only a-z, 0-9 and '_', got '" + set.name + "'");
     }
-    if (seen.count("sequences") && set.sequences.empty() && problems_.empty()) {
+    if (seen.count("sequences") && set.sequences.empty() && empty()) {
       Fail(root["sequences"], "sequences", "must list at least one sequence");
     }
     Throw();
@@ -149,46 +150,10 @@ class BenchmarkSetReader {
     return overrides;
   }
 
-  // The text of a mapping key; a list or mapping as a key is reported, and the entry skipped.
-  bool Key(const YAML::Node& key_node, const std::string& parent, std::string& key) {
-    std::string problem;
-    if (yaml::ReadKey(key_node, key, problem)) return true;
-    Fail(key_node, parent, problem);
-    return false;
-  }
-
-  void Fail(const YAML::Node& node, const std::string& path, const std::string& problem) {
-    const int line = node.IsDefined() ? yaml::LineOf(node) : 1;
-    problems_.push_back(file_ + ":" + std::to_string(line) + ": " +
-                        (path.empty() ? "" : path + ": ") + problem);
-  }
-
-  void Unknown(const YAML::Node& key_node, const std::string& parent, const std::string& key,
-               const std::vector<std::string>& known) {
-    const std::string near = yaml::ClosestKey(key, known);
-    Fail(key_node, yaml::JoinPath(parent, key),
-         "unknown key" + (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
-  }
-
   void Require(const YAML::Node& node, const std::set<std::string>& seen, const char* key,
                const std::string& parent) {
     if (!seen.count(key)) Fail(node, yaml::JoinPath(parent, key), "missing");
   }
-
-  void Throw() {
-    if (!problems_.empty()) throw ScenarioError(problems_);
-  }
-
-  template <class T>
-  bool Scalar(const YAML::Node& node, const std::string& path, T& value) {
-    std::string problem;
-    if (yaml::ReadScalar(node, value, problem)) return true;
-    Fail(node, path, problem);
-    return false;
-  }
-
-  std::string file_;
-  std::vector<std::string> problems_;
 };
 
 }  // namespace

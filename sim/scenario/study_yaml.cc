@@ -6,14 +6,15 @@
 #include "sim/scenario/study_config.h"
 #include "sim/scenario/world_config.h"
 #include "sim/scenario/yaml_archive.h"
+#include "sim/scenario/yaml_problem_list.h"
 
 namespace dve {
 namespace {
 
 // Reads one study document, collecting every problem before throwing.
-class StudyReader {
+class StudyReader : yaml::ProblemList {
  public:
-  explicit StudyReader(std::string file) : file_(std::move(file)) {}
+  using ProblemList::ProblemList;
 
   StudyConfig Read(const YAML::Node& root) {
     StudyConfig study;
@@ -109,41 +110,8 @@ class StudyReader {
     return true;
   }
 
-  // The text of a mapping key; a list or mapping as a key is reported, and the entry skipped.
-  bool Key(const YAML::Node& key_node, const std::string& parent, std::string& key) {
-    std::string problem;
-    if (yaml::ReadKey(key_node, key, problem)) return true;
-    Fail(key_node, parent, problem);
-    return false;
-  }
-
-  void Fail(const YAML::Node& node, const std::string& path, const std::string& problem) {
-    const int line = node.IsDefined() ? yaml::LineOf(node) : 1;
-    problems_.push_back(file_ + ":" + std::to_string(line) + ": " +
-                        (path.empty() ? "" : path + ": ") + problem);
-  }
-
-  void Unknown(const YAML::Node& key_node, const std::string& parent, const std::string& key,
-               const std::vector<std::string>& known) {
-    const std::string near = yaml::ClosestKey(key, known);
-    Fail(key_node, yaml::JoinPath(parent, key),
-         "unknown key" + (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
-  }
-
   void Require(const YAML::Node& root, const std::set<std::string>& seen, const char* key) {
     if (!seen.count(key)) Fail(root, key, "missing (a study must give it)");
-  }
-
-  void Throw() {
-    if (!problems_.empty()) throw ScenarioError(problems_);
-  }
-
-  template <class T>
-  bool Scalar(const YAML::Node& node, const std::string& path, T& value) {
-    std::string problem;
-    if (yaml::ReadScalar(node, value, problem)) return true;
-    Fail(node, path, problem);
-    return false;
   }
 
   std::vector<std::string> StringList(const YAML::Node& node, const std::string& path) {
@@ -261,9 +229,6 @@ class StudyReader {
     out << YAML::Flow << value;
     return out.c_str();
   }
-
-  std::string file_;
-  std::vector<std::string> problems_;
 };
 
 }  // namespace
