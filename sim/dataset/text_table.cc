@@ -80,7 +80,14 @@ TimeNs TableReader::Seconds(std::size_t column) const {
          "' is not a timestamp in seconds (up to 9 decimals)");
   }
   fraction.resize(9, '0');
-  return std::stoll(whole) * kNsPerSecond + std::stoll(fraction);
+  // Ten digits of seconds can exceed int64 nanoseconds (about 9.22e9 s): refuse, never wrap.
+  const long long seconds = std::stoll(whole);
+  const long long nanos = std::stoll(fraction);
+  if (seconds > (std::numeric_limits<TimeNs>::max() - nanos) / kNsPerSecond) {
+    Fail("column " + std::to_string(column + 1) + ": timestamp '" + s +
+         "' s is out of range (beyond int64 nanoseconds)");
+  }
+  return seconds * kNsPerSecond + nanos;
 }
 
 double TableReader::Real(std::size_t column) const {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <fstream>
 
@@ -79,6 +80,28 @@ TEST(DatasetFilesTest, StampsInSecondsReadBackToTheNanosecond) {
   EXPECT_THAT(stamps, ::testing::ElementsAre(0, 1'000'000'001, 1'403'636'580'013'555'456,
                                              1'305'031'102'175'304'000));
   EXPECT_EQ(StampSeconds(1'500'000'000), "1.500000000");
+}
+
+TEST(DatasetFilesTest, StampsInSecondsBeyondInt64NanosecondsAreRefused) {
+  // The largest stamp int64 nanoseconds hold reads back; one nanosecond more is an error, not
+  // a wrapped value (the first stamp of the pair was found by dataset_tum_fuzz).
+  const std::string path = Temporary("far_stamps.txt",
+                                     "9223372036.854775807\n9223372036.854775808\n"
+                                     "9403258156.4\n");
+  TableReader table(path, "rgb.txt", ' ');
+  ASSERT_TRUE(table.Next());
+  EXPECT_EQ(table.Seconds(0), std::numeric_limits<TimeNs>::max());
+  for (const char* line : {"rgb.txt:2", "rgb.txt:3"}) {
+    ASSERT_TRUE(table.Next());
+    try {
+      table.Seconds(0);
+      FAIL() << line;
+    } catch (const DatasetError& e) {
+      EXPECT_THAT(e.what(), ::testing::StartsWith(std::string(line) + ": column 1: timestamp"));
+      EXPECT_THAT(e.what(), ::testing::HasSubstr("out of range"));
+    }
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(DatasetFilesTest, TablesNameTheFileAndLineOfEachFault) {
