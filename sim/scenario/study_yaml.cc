@@ -6,14 +6,15 @@
 #include "sim/scenario/study_config.h"
 #include "sim/scenario/world_config.h"
 #include "sim/scenario/yaml_archive.h"
+#include "sim/scenario/yaml_problem_list.h"
 
 namespace dve {
 namespace {
 
 // Reads one study document, collecting every problem before throwing.
-class StudyReader {
+class StudyReader : yaml::ProblemList {
  public:
-  explicit StudyReader(std::string file) : file_(std::move(file)) {}
+  using ProblemList::ProblemList;
 
   StudyConfig Read(const YAML::Node& root) {
     StudyConfig study;
@@ -27,7 +28,8 @@ class StudyReader {
                                                    "criteria", "run_timeout_s"};
     std::set<std::string> seen;
     for (const auto& entry : root) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, "", key)) continue;
       if (!seen.insert(key).second) {
         Fail(entry.first, key, "duplicate key");
         continue;
@@ -108,33 +110,8 @@ class StudyReader {
     return true;
   }
 
-  void Fail(const YAML::Node& node, const std::string& path, const std::string& problem) {
-    const int line = node.IsDefined() ? yaml::LineOf(node) : 1;
-    problems_.push_back(file_ + ":" + std::to_string(line) + ": " +
-                        (path.empty() ? "" : path + ": ") + problem);
-  }
-
-  void Unknown(const YAML::Node& key_node, const std::string& parent, const std::string& key,
-               const std::vector<std::string>& known) {
-    const std::string near = yaml::ClosestKey(key, known);
-    Fail(key_node, yaml::JoinPath(parent, key),
-         "unknown key" + (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
-  }
-
   void Require(const YAML::Node& root, const std::set<std::string>& seen, const char* key) {
     if (!seen.count(key)) Fail(root, key, "missing (a study must give it)");
-  }
-
-  void Throw() {
-    if (!problems_.empty()) throw ScenarioError(problems_);
-  }
-
-  template <class T>
-  bool Scalar(const YAML::Node& node, const std::string& path, T& value) {
-    std::string problem;
-    if (yaml::ReadScalar(node, value, problem)) return true;
-    Fail(node, path, problem);
-    return false;
   }
 
   std::vector<std::string> StringList(const YAML::Node& node, const std::string& path) {
@@ -172,7 +149,8 @@ class StudyReader {
     std::uint64_t from = 0, to = 0;
     bool have_from = false, have_to = false;
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, "seeds", key)) continue;
       if (key == "from") {
         have_from = Scalar(entry.second, "seeds.from", from);
       } else if (key == "to") {
@@ -205,7 +183,8 @@ class StudyReader {
     }
     std::set<std::string> seen;
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, path, key)) continue;
       const std::string key_path = path + "." + key;
       if (!seen.insert(key).second) {
         Fail(entry.first, key_path, "duplicate key");
@@ -232,7 +211,8 @@ class StudyReader {
       return;
     }
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      std::string key;
+      if (!Key(entry.first, "criteria", key)) continue;
       if (key == "success_rate_min") {
         if (Scalar(entry.second, "criteria.success_rate_min", study.success_rate_min) &&
             !(study.success_rate_min >= 0.0 && study.success_rate_min <= 1.0)) {
@@ -249,9 +229,6 @@ class StudyReader {
     out << YAML::Flow << value;
     return out.c_str();
   }
-
-  std::string file_;
-  std::vector<std::string> problems_;
 };
 
 }  // namespace
