@@ -59,6 +59,11 @@ void FilterDepthConfig::Validate() const {
   RequireAtLeast("edge_sigma_fraction", edge_sigma_fraction, 0.0);
 }
 
+void FilterShutterConfig::Validate() const {
+  RequireInRange("row_readout_s", row_readout_s, 0.0, 1.0e-3);
+  RequireInRange("exposure_s", exposure_s, 0.0, 1.0);
+}
+
 void FilterInitConfig::Validate() const {
   RequirePositive("static_duration_s", static_duration_s);
   RequirePositive("max_gyro_std", max_gyro_std);
@@ -84,6 +89,7 @@ void FilterConfig::Validate() const {
   ValidateNested("extrinsics", extrinsics);
   ValidateNested("features", features);
   ValidateNested("depth", depth);
+  ValidateNested("shutter", shutter);
   ValidateNested("init", init);
   ValidateNested("health", health);
 }

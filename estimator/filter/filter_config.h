@@ -171,6 +171,25 @@ struct FilterDepthConfig {
   }
 };
 
+/// What the filter assumes of the colour camera's shutter (filled from sensors.camera and
+/// sensors.camera_timing unless a scenario sets it; 0 = a global shutter, no smear). A frame's
+/// time is the middle of its middle row's exposure.
+struct FilterShutterConfig {
+  /// Time between the exposures of consecutive rows [s]: a feature seen in row r was seen at
+  /// the frame's time + (r - (rows - 1) / 2) row_readout_s, so its prediction moves with it.
+  double row_readout_s = 0.0;
+  /// Exposure over which the image smears [s]: a feature moving at u' px/s has its pixel noise
+  /// grown along u' by the variance of a uniform smear, (u' exposure_s)^2 / 12.
+  double exposure_s = 0.0;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Field("row_readout_s", row_readout_s);
+    a.Field("exposure_s", exposure_s);
+  }
+  void Validate() const;
+};
+
 /// Start from a static period: the mean specific force gives roll and pitch, the mean rate the
 /// gyro bias; yaw and position start at zero.
 struct FilterInitConfig {
@@ -222,6 +241,7 @@ struct FilterConfig {
   FilterExtrinsicsConfig extrinsics;
   FilterFeatureConfig features;
   FilterDepthConfig depth;
+  FilterShutterConfig shutter;
   FilterInitConfig init;
   FilterHealthConfig health;
 
@@ -232,6 +252,7 @@ struct FilterConfig {
     a.Field("extrinsics", extrinsics);
     a.Field("features", features);
     a.Field("depth", depth);
+    a.Field("shutter", shutter);
     a.Field("init", init);
     a.Field("health", health);
   }

@@ -52,8 +52,19 @@ void RobocentricEkf::Initialize(const NavState& nav,
 
 void RobocentricEkf::Propagate(TimeNs t, const ImuInterval& imu) {
   if (!initialized_ || divergence_.diverged || !(imu.dt > 0.0)) return;
+  latest_w_I_ = imu.w_m - state_.nav.b_g;
   filter::Propagate(imu, mount_, config_, state_, propagation_workspace_);
   CheckHealth(t, false);
+}
+
+CameraMotion RobocentricEkf::CurrentCameraMotion() const {
+  CameraMotion motion;
+  const Eigen::Matrix3d R_CI = mount_.R_IC.transpose();
+  motion.v_C = R_CI * (state_.nav.v_I + latest_w_I_.cross(mount_.p_IC));
+  motion.w_C = R_CI * latest_w_I_;
+  motion.row_readout_s = config_.shutter.row_readout_s;
+  motion.exposure_s = config_.shutter.exposure_s;
+  return motion;
 }
 
 void RobocentricEkf::DropSlot(int slot) {
@@ -80,13 +91,15 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   std::vector<bool> taken(detections.size(), false);
   double chi2_sum = 0.0;
   int matched_total = 0;
+  const CameraMotion camera_motion = CurrentCameraMotion();
 
   for (int i = 0; i < state_.max_features(); ++i) {
     FeatureSlot& slot = state_.slots[i];
     if (!slot.active) continue;
     ++slot.age_frames;
     const double pixel_var = fc.PixelVariance(slot.modality);
-    const FeaturePrediction prediction = PredictFeature(state_, i, intrinsics, pixel_var);
+    const CameraMotion motion = camera_motion.SeenBy(slot.modality);
+    const FeaturePrediction prediction = PredictFeature(state_, i, intrinsics, pixel_var, motion);
     if (!prediction.valid || !InsideImage(prediction.uv_px, intrinsics, fc.image_margin_px)) {
       DropSlot(i);
       ++report.lost;
@@ -125,7 +138,7 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
     const double huber2 = fc.huber_sigma * fc.huber_sigma;
     if (fc.huber_sigma > 0.0 && chi2 > huber2) {
       const FeaturePrediction robust =
-          PredictFeature(state_, i, intrinsics, pixel_var * std::sqrt(chi2 / huber2));
+          PredictFeature(state_, i, intrinsics, pixel_var * std::sqrt(chi2 / huber2), motion);
       ApplyPixelUpdate(i, robust, match->uv_px, state_, update_workspace_);
     } else {
       ApplyPixelUpdate(i, prediction, match->uv_px, state_, update_workspace_);
@@ -152,7 +165,7 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
       ++report.lost;
     }
   }
-  AddNewFeatures(detections, taken, intrinsics, report);
+  AddNewFeatures(detections, taken, intrinsics, camera_motion, report);
 
   report.tracked_after = state_.ActiveCount();
   const int used_total = report.used.Total();
@@ -182,7 +195,8 @@ void RobocentricEkf::UpdateDepth(int slot_index, const Feature& match, FrameRepo
 }
 
 void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::vector<bool>& taken,
-                                    const CameraIntrinsics& intrinsics, FrameReport& report) {
+                                    const CameraIntrinsics& intrinsics, const CameraMotion& motion,
+                                    FrameReport& report) {
   const FilterFeatureConfig& fc = config_.features;
   const FilterDepthConfig& dc = config_.depth;
   std::vector<int> free_slots;
@@ -253,7 +267,9 @@ void RobocentricEkf::AddNewFeatures(const FeatureList& detections, const std::ve
       rho_sigma = prior_rho_sigma;
     }
     slot.active = true;
-    slot.x = {bearing.angles[0], bearing.angles[1], rho};
+    // Seen at its row's time; the state holds it at the frame's.
+    slot.x = FeatureAtFrameTime({bearing.angles[0], bearing.angles[1], rho}, d.uv_px, intrinsics,
+                                motion.SeenBy(d.modality));
     slot.descriptor = d.descriptor;
     slot.descriptor_angle_rad = d.angle_rad;
     slot.depth_template = d.depth_template;

@@ -49,7 +49,10 @@ class RobocentricEkf {
   /// depth.update).
   void UpdateDepth(int slot, const Feature& match, FrameReport& report);
   void AddNewFeatures(const FeatureList& detections, const std::vector<bool>& taken,
-                      const CameraIntrinsics& intrinsics, FrameReport& report);
+                      const CameraIntrinsics& intrinsics, const CameraMotion& motion,
+                      FrameReport& report);
+  /// The camera's motion now, from the state and the latest rate, with the assumed shutter.
+  CameraMotion CurrentCameraMotion() const;
   void CheckHealth(TimeNs t, bool full);
   void Diverge(TimeNs t, const std::string& reason);
 
@@ -58,6 +61,7 @@ class RobocentricEkf {
   FilterState state_;
   PropagationWorkspace propagation_workspace_;
   UpdateWorkspace update_workspace_;
+  Eigen::Vector3d latest_w_I_ = Eigen::Vector3d::Zero();  ///< bias-free rate [rad/s]
   bool initialized_ = false;
   Divergence divergence_;
   int gating_failure_streak_ = 0;

@@ -7,20 +7,55 @@
 
 namespace dve::filter {
 
+namespace {
+
+/// Time of row `v_px` relative to the frame's (the middle row's) time [s].
+double RowOffsetS(double v_px, const CameraIntrinsics& intrinsics, const CameraMotion& motion) {
+  return (v_px - 0.5 * (intrinsics.height_px - 1)) * motion.row_readout_s;
+}
+
+}  // namespace
+
 FeaturePrediction PredictFeature(const FilterState& state, int slot,
-                                 const CameraIntrinsics& intrinsics, double pixel_var) {
+                                 const CameraIntrinsics& intrinsics, double pixel_var,
+                                 const CameraMotion& motion) {
   FeaturePrediction out;
   const FeatureSlot& s = state.slots[slot];
-  const PixelPrediction pixel = ProjectBearing(intrinsics, s.x[0], s.x[1]);
+  PixelPrediction pixel = ProjectBearing(intrinsics, s.x[0], s.x[1]);
   if (!pixel.valid) return out;
+  const bool moving = motion.row_readout_s > 0.0 || motion.exposure_s > 0.0;
+  const FeatureRate rate = moving ? FeatureDynamics(s.x, motion.v_C, motion.w_C) : FeatureRate{};
+  Eigen::Matrix2d d_bearing = pixel.d_bearing;
+  if (motion.row_readout_s > 0.0) {
+    // The row (so the time) comes from the bearing too: d dt / d bearing is the readout times
+    // d v / d bearing.
+    const double dt = RowOffsetS(pixel.uv_px.y(), intrinsics, motion);
+    const Eigen::Matrix2d d_at_row =
+        Eigen::Matrix2d::Identity() + dt * rate.d_feature.topLeftCorner<2, 2>() +
+        rate.rate.head<2>() * (motion.row_readout_s * pixel.d_bearing.row(1));
+    const Eigen::Vector2d at_row = s.x.head<2>() + dt * rate.rate.head<2>();
+    pixel = ProjectBearing(intrinsics, at_row[0], at_row[1]);
+    if (!pixel.valid) return out;
+    d_bearing = pixel.d_bearing * d_at_row;
+  }
   out.valid = true;
   out.uv_px = pixel.uv_px;
-  out.d_bearing = pixel.d_bearing;
+  out.d_bearing = d_bearing;
   const int b = FeatureIndex(slot);
   const Eigen::Matrix2d P_bb = state.covariance.block<2, 2>(b, b);
-  out.S = pixel.d_bearing * P_bb * pixel.d_bearing.transpose() +
-          pixel_var * Eigen::Matrix2d::Identity();
+  out.S = d_bearing * P_bb * d_bearing.transpose() + pixel_var * Eigen::Matrix2d::Identity();
+  if (motion.exposure_s > 0.0) {
+    const Eigen::Vector2d smear_px = motion.exposure_s * (pixel.d_bearing * rate.rate.head<2>());
+    out.S += smear_px * smear_px.transpose() / 12.0;
+  }
   return out;
+}
+
+Eigen::Vector3d FeatureAtFrameTime(const Eigen::Vector3d& seen, const Eigen::Vector2d& uv_px,
+                                   const CameraIntrinsics& intrinsics, const CameraMotion& motion) {
+  if (!(motion.row_readout_s > 0.0)) return seen;
+  const double dt = RowOffsetS(uv_px.y(), intrinsics, motion);
+  return seen - dt * FeatureDynamics(seen, motion.v_C, motion.w_C).rate;
 }
 
 double InnovationChi2(const FeaturePrediction& prediction, const Eigen::Vector2d& measured_px) {

@@ -14,6 +14,24 @@
 /// covariance defines, gate the innovation with chi-square, update in Joseph form.
 namespace dve::filter {
 
+/// How the camera moves while a frame is exposed and read out, and what the filter assumes of
+/// its shutter: v_C, w_C of C relative to W, in C [m/s, rad/s] (the latest bias-free rate).
+struct CameraMotion {
+  Eigen::Vector3d v_C = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_C = Eigen::Vector3d::Zero();
+  double row_readout_s = 0.0;  ///< FilterShutterConfig
+  double exposure_s = 0.0;     ///< FilterShutterConfig
+
+  /// The shutter as features of modality `m` see it: depth features come from the D435's
+  /// global-shutter imagers, whose short exposure leaves no smear.
+  CameraMotion SeenBy(FeatureModality m) const {
+    if (m != FeatureModality::kDepth) return *this;
+    CameraMotion global = *this;
+    global.row_readout_s = global.exposure_s = 0.0;
+    return global;
+  }
+};
+
 /// Predicted pixel of one feature slot. Its Jacobian touches only the slot's bearing.
 struct FeaturePrediction {
   bool valid = false;                               ///< in front of the camera
@@ -21,8 +39,18 @@ struct FeaturePrediction {
   Eigen::Matrix2d d_bearing = Eigen::Matrix2d::Zero();  ///< d uv / d (alpha, beta) [px/rad]
   Eigen::Matrix2d S = Eigen::Matrix2d::Zero();      ///< innovation covariance [px^2]
 };
+/// With a rolling shutter the pixel is predicted at its row's time (the bearing moved on by
+/// its rate over the row's offset, a first-order step); with an exposure the noise grows along
+/// the pixel's motion by the smear's variance. The Jacobian keeps to the bearing (the shift's
+/// dependence on rho and the velocity is left out: it is a few pixels at most).
 FeaturePrediction PredictFeature(const FilterState& state, int slot,
-                                 const CameraIntrinsics& intrinsics, double pixel_var);
+                                 const CameraIntrinsics& intrinsics, double pixel_var,
+                                 const CameraMotion& motion = {});
+
+/// The bearing and inverse depth a feature seen at `uv_px` with (alpha, beta, rho) = `seen`
+/// had at the frame's time: `seen` moved back by its rate over its row's offset.
+Eigen::Vector3d FeatureAtFrameTime(const Eigen::Vector3d& seen, const Eigen::Vector2d& uv_px,
+                                   const CameraIntrinsics& intrinsics, const CameraMotion& motion);
 
 /// The search window of a slot's prediction, with the slot's descriptor, orientation and depth
 /// shape: within `search_sigma` in the Mahalanobis distance of S (but at least

@@ -306,9 +306,11 @@ TEST(DatasetCommandsTest, AKilledExportLeavesNoDataset) {
 // estimate flies the vehicle.
 TEST(DatasetCommandsTest, ATruthFedFlightIsRecordedWithoutTheEstimator) {
   const std::string truth_fed = kFlight + " --set control.feedback=truth";
-  const std::string gamma_one = " --set estimator.features.selection.gamma=1.0";
+  // Any estimator setting that moves the estimate: the filter's pixel noise changes every
+  // update's gain (the front end's gamma left this short flight's features as they were).
+  const std::string other_estimator = " --set estimator.filter.features.pixel_noise_px=3";
   const std::string a = Export(truth_fed, "euroc", "ds_truth_fed_a");
-  const std::string b = Export(truth_fed + gamma_one, "euroc", "ds_truth_fed_b");
+  const std::string b = Export(truth_fed + other_estimator, "euroc", "ds_truth_fed_b");
   const std::string truth = "/mav0/state_groundtruth_estimate0/data.csv";
   const std::string imu = "/mav0/imu0/data.csv";
   ASSERT_GT(ReadText(a + truth).size(), 1000u);
@@ -317,7 +319,7 @@ TEST(DatasetCommandsTest, ATruthFedFlightIsRecordedWithoutTheEstimator) {
   EXPECT_TRUE(ReadText(a + "/mav0/cam0/data.csv") == ReadText(b + "/mav0/cam0/data.csv"));
   EXPECT_EQ(ReadJson(a + "/dve_export.json")["variant"], "truth_fed_sensor_flight");
   const std::string c = Export(kFlight, "euroc", "ds_estimate_fed_a");
-  const std::string d = Export(kFlight + gamma_one, "euroc", "ds_estimate_fed_b");
+  const std::string d = Export(kFlight + other_estimator, "euroc", "ds_estimate_fed_b");
   EXPECT_FALSE(ReadText(c + truth) == ReadText(d + truth));
   EXPECT_EQ(ReadJson(c + "/dve_export.json")["variant"], "estimator_fed_flight");
   // frames.csv: the front end's detections are counted, nothing used them.

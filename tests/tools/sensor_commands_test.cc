@@ -78,18 +78,30 @@ TEST(SensorCommandsTest, SensorsWritesEveryImage) {
 }
 
 TEST(SensorCommandsTest, SensorsExposesTheRenderWhileMoving) {
-  const std::string scenario = WriteTemporaryFile("dark_room_small_3.yaml", kDarkRoom);
-  const std::string out = ::testing::TempDir() + "sensors_moving";
-  const auto r = RunDve("sensors " + scenario + " --out " + out +
-                        " --illuminance-scales 1 --velocity 0,0.5,0 --yaw-rate 20");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("render_exposed.png"));
-  const cv::Mat render = cv::imread(out + "/render.png", cv::IMREAD_UNCHANGED);
-  const cv::Mat exposed = cv::imread(out + "/render_exposed.png", cv::IMREAD_UNCHANGED);
-  ASSERT_FALSE(render.empty());
-  ASSERT_EQ(exposed.size(), render.size());
-  EXPECT_GT(cv::norm(render, exposed, cv::NORM_L1), 0.0);  // smeared
-  EXPECT_EQ(RunDve("sensors " + scenario + " --out " + out + " --velocity 1,2").exit_code, 2);
+  // The real camera's shutter (off by default): exposed over 30 ms, rows read out in turn.
+  const std::string scenario = WriteTemporaryFile(
+      "dark_room_small_3.yaml",
+      std::string(kDarkRoom) +
+          "sensors:\n  camera_timing: {motion_blur: true, row_readout_s: 5.0e-5}\n");
+  const auto exposed_render = [](const std::string& scenario_file, const std::string& out) {
+    const auto r = RunDve("sensors " + scenario_file + " --out " + out +
+                          " --illuminance-scales 1 --velocity 0,0.5,0 --yaw-rate 20");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("render_exposed.png"));
+    const cv::Mat render = cv::imread(out + "/render.png", cv::IMREAD_UNCHANGED);
+    const cv::Mat exposed = cv::imread(out + "/render_exposed.png", cv::IMREAD_UNCHANGED);
+    EXPECT_FALSE(render.empty());
+    EXPECT_EQ(exposed.size(), render.size());
+    return cv::norm(render, exposed, cv::NORM_L1);
+  };
+  EXPECT_GT(exposed_render(scenario, ::testing::TempDir() + "sensors_moving"), 0.0);  // smeared
+  // At the defaults the same motion leaves the render as it was.
+  const std::string sharp = WriteTemporaryFile("dark_room_small_4.yaml", kDarkRoom);
+  EXPECT_EQ(exposed_render(sharp, ::testing::TempDir() + "sensors_moving_sharp"), 0.0);
+  EXPECT_EQ(RunDve("sensors " + scenario + " --out " + ::testing::TempDir() +
+                   "sensors_moving --velocity 1,2")
+                .exit_code,
+            2);
 }
 
 TEST(SensorCommandsTest, BenchSensorsReportsTheMedians) {

@@ -147,7 +147,7 @@ void AddSensorsCommand(CLI::App& app, int& exit_code) {
   auto yaw_rate = std::make_shared<double>(0.0);
   command->add_option("--velocity", *velocity,
                       "The vehicle's velocity in W during the exposure, X,Y,Z [m/s] (motion blur "
-                      "and rolling shutter; default at rest)")
+                      "and rolling shutter, as sensors.camera_timing sets them; default at rest)")
       ->delimiter(',')
       ->expected(3);
   command->add_option("--yaw-rate", *yaw_rate,

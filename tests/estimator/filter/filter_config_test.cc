@@ -104,6 +104,13 @@ TEST(FilterConfigTest, Depth) {
                 "depth.update_gate_chi2: must be > 0, got 0");
 }
 
+TEST(FilterConfigTest, Shutter) {
+  ExpectMessage([](FilterConfig& c) { c.shutter.row_readout_s = -1e-5; },
+                "shutter.row_readout_s: must be in [0, 0.001], got -1e-05");
+  ExpectMessage([](FilterConfig& c) { c.shutter.exposure_s = 2.0; },
+                "shutter.exposure_s: must be in [0, 1], got 2");
+}
+
 TEST(FilterConfigTest, Init) {
   ExpectMessage([](FilterConfig& c) { c.init.static_duration_s = 0; },
                 "init.static_duration_s: must be > 0, got 0");
@@ -162,7 +169,7 @@ TEST(FilterConfigTest, SerializeNamesEveryFieldOnce) {
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
   // gravity + imu_noise 4 + extrinsics 4 + features 16 + depth 13 + init 9 + health 4.
-  EXPECT_EQ(collector.keys.size(), 51u);
+  EXPECT_EQ(collector.keys.size(), 53u);
   EXPECT_THAT(collector.keys, ::testing::Contains("features.gate_chi2"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.median_max_relative_sigma"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.edge_sigma_fraction"));

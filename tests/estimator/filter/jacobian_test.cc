@@ -263,6 +263,88 @@ TEST(UpdateJacobianTest, PixelOfStateTouchesOnlyTheBearing) {
   EXPECT_LT((pred.S - (H * H.transpose() + Eigen::Matrix2d::Identity())).norm(), 1e-9);
 }
 
+// A feature 2.5 m away, low in the image, seen by a camera that moves sideways and turns: the
+// rolling shutter's row offset is then about +7 ms.
+struct ShutterCase {
+  FilterState state{3};
+  CameraMotion motion;
+  Vector3d p_CF;  // the landmark in C at the frame's time [m]
+  ShutterCase() {
+    p_CF = Vector3d(0.4, 0.9, 2.3).normalized() * 2.5;
+    FeatureSlot& slot = state.slots[1];
+    slot.active = true;
+    slot.x << BearingAngles(p_CF), 1.0 / p_CF.norm();
+    state.covariance.setIdentity();
+    state.covariance *= 1e-4;
+    motion.v_C = Vector3d(0.5, 0.0, 0.1);
+    motion.w_C = Vector3d(0.05, 0.2, -0.1);
+    motion.row_readout_s = 5e-5;
+    motion.exposure_s = 0.03;
+  }
+  // The landmark's pixel at time dt after the frame's, by exact rigid-body kinematics.
+  Eigen::Vector2d PixelAt(double dt) const {
+    const Eigen::Matrix3d R_C0C1 = so3::Exp(dt * motion.w_C).toRotationMatrix();
+    const Eigen::Vector2d angles = BearingAngles(R_C0C1.transpose() * (p_CF - dt * motion.v_C));
+    return ProjectBearing(Intrinsics(), angles[0], angles[1]).uv_px;
+  }
+};
+
+TEST(UpdateTest, ARollingShutterPredictsAFeatureAtItsRowsTime) {
+  ShutterCase c;
+  CameraMotion global = c.motion;
+  global.row_readout_s = 0.0;
+  const FeaturePrediction at_frame = PredictFeature(c.state, 1, Intrinsics(), 1.0, global);
+  const FeaturePrediction at_row = PredictFeature(c.state, 1, Intrinsics(), 1.0, c.motion);
+  ASSERT_TRUE(at_frame.valid && at_row.valid);
+  const double row_dt = (at_frame.uv_px.y() - 239.5) * c.motion.row_readout_s;
+  ASSERT_GT(row_dt, 0.005);
+  // The row's time moves the pixel by about a pixel; the first-order step leaves under 0.02 px
+  // of it against exact kinematics (the row itself is found from the frame-time pixel).
+  const Eigen::Vector2d exact = c.PixelAt(row_dt);
+  EXPECT_GT((exact - at_frame.uv_px).norm(), 0.5);
+  EXPECT_LT((at_row.uv_px - exact).norm(), 0.02);
+  // A depth feature comes from the global-shutter depth imagers: no shift, no smear.
+  const CameraMotion depth = c.motion.SeenBy(FeatureModality::kDepth);
+  EXPECT_EQ(PredictFeature(c.state, 1, Intrinsics(), 1.0, depth).uv_px, at_frame.uv_px);
+  // A feature seen at its row is put back at the frame's time when it starts.
+  const Vector3d seen(BearingAngles(Vector3d(0, 0, 1)).x(), 0.0, 0.4);
+  const Eigen::Vector2d uv = ProjectBearing(Intrinsics(), seen[0], seen[1]).uv_px;
+  EXPECT_EQ(FeatureAtFrameTime(seen, uv, Intrinsics(), depth), seen);
+}
+
+TEST(UpdateJacobianTest, ARollingShutterPixelOfBearingIncludesItsRowsTime) {
+  ShutterCase c;
+  const FeaturePrediction pred = PredictFeature(c.state, 1, Intrinsics(), 1.0, c.motion);
+  const auto pixel = [&](const VectorXd& ab) -> VectorXd {
+    FilterState s = c.state;
+    s.slots[1].x.head<2>() += ab;
+    return PredictFeature(s, 1, Intrinsics(), 1.0, c.motion).uv_px;
+  };
+  EXPECT_LT(RelativeError(pred.d_bearing / 615.0,
+                          NumericJacobian(pixel, VectorXd::Zero(2)) / 615.0),
+            kTolerance);
+}
+
+TEST(UpdateTest, AnExposureGrowsThePixelNoiseAlongTheSmear) {
+  ShutterCase c;
+  CameraMotion still_shutter = c.motion;
+  still_shutter.exposure_s = 0.0;
+  const FeaturePrediction sharp = PredictFeature(c.state, 1, Intrinsics(), 1.0, still_shutter);
+  const FeaturePrediction smeared = PredictFeature(c.state, 1, Intrinsics(), 1.0, c.motion);
+  // The image velocity by central differences of exact kinematics (the rolling shutter moves
+  // where it is taken by a few ms: a small change of the velocity, within 1 %).
+  const double h = 1e-4;
+  const Eigen::Vector2d velocity_px_s = (c.PixelAt(h) - c.PixelAt(-h)) / (2 * h);
+  const Eigen::Vector2d smear_px = c.motion.exposure_s * velocity_px_s;
+  ASSERT_GT(smear_px.norm(), 3.0);  // a few pixels, as the flights have
+  const Eigen::Matrix2d added = smeared.S - sharp.S;
+  const Eigen::Matrix2d expected = smear_px * smear_px.transpose() / 12.0;
+  EXPECT_LT((added - expected).norm(), 0.02 * expected.norm());
+  // Across the smear nothing is added.
+  const Eigen::Vector2d across(-smear_px.y(), smear_px.x());
+  EXPECT_LT(across.dot(added * across) / across.squaredNorm(), 0.02 * expected.norm());
+}
+
 // A dense, positive definite covariance over the nav state and the first three feature slots
 // (L L^T with L lower triangular, entries 0.05 cos(phase + row_step r + col_step k) plus 0.1 on
 // the diagonal), zero elsewhere.

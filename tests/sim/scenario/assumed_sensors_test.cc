@@ -47,7 +47,25 @@ TEST(AssumedSensorsTest, EveryAssumedKeyFollowsItsSensorKey) {
   EXPECT_EQ(d.stereo_focal_px, 424.2);
   EXPECT_EQ(d.stereo_baseline_m, 0.055);
   EXPECT_EQ(d.stereo_subpixel_px, 0.1);
-  EXPECT_EQ(AssumedSensorKeys().size(), 10u);
+  EXPECT_EQ(AssumedSensorKeys().size(), 12u);
+}
+
+TEST(AssumedSensorsTest, TheFilterAssumesTheCamerasShutter) {
+  // Off by default: a global shutter without smear, and the filter assumes the same.
+  const Scenario sharp = LoadScenarioYaml("name: sharp\n", "sharp.yaml");
+  EXPECT_EQ(sharp.estimator.filter.shutter.row_readout_s, 0.0);
+  EXPECT_EQ(sharp.estimator.filter.shutter.exposure_s, 0.0);
+  // The real camera: its readout, and the exposure's smear once motion blur is on.
+  const Scenario rolling = LoadScenarioYaml(
+      "name: rolling\nsensors:\n  camera: {exposure_s: 0.02}\n"
+      "  camera_timing: {row_readout_s: 5.0e-5, motion_blur: true}\n",
+      "rolling.yaml");
+  EXPECT_EQ(rolling.estimator.filter.shutter.row_readout_s, 5.0e-5);
+  EXPECT_EQ(rolling.estimator.filter.shutter.exposure_s, 0.02);
+  const Scenario unblurred = LoadScenarioYaml(
+      "name: unblurred\nsensors:\n  camera_timing: {row_readout_s: 5.0e-5}\n",
+      "unblurred.yaml");
+  EXPECT_EQ(unblurred.estimator.filter.shutter.exposure_s, 0.0);
 }
 
 TEST(AssumedSensorsTest, AnExplicitEstimatorKeyIsAMisSpecification) {
