@@ -45,6 +45,7 @@ void RobocentricEkf::Initialize(const NavState& nav,
   state_.nav = nav;
   state_.covariance.topLeftCorner<kNavDim, kNavDim>() =
       0.5 * (nav_covariance + nav_covariance.transpose());
+  latest_w_I_.setZero();
   initialized_ = true;
   divergence_ = Divergence{};
   gating_failure_streak_ = 0;

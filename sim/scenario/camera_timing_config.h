@@ -13,21 +13,13 @@ namespace dve {
 /// uniform on [0, timestamp_jitter_s): the stamp is late by a fixed offset, which the
 /// estimator does not know, and by a varying delay. Each frame is lost with drop_probability.
 /// The D435's depth imagers have a global shutter and short exposures: depth is not smeared.
-/// Time between the exposures of consecutive rows of the D435's rolling-shutter colour sensor
-/// (OV2740) at 640 x 480 [s]. Assumption: a readout of 24 ms over 480 rows.
-inline constexpr double kD435ColourRowReadoutS = 5.0e-5;
-
-/// Motion blur and the rolling shutter are off by default: with both on, the estimator of the
-/// default scenario met its criteria on 2 of seeds 1-6 instead of 3, even when it is told the
-/// readout and the exposure (README, "Which effect moves the estimator"). They become the
-/// default when the estimator copes with them (issue 15); set them to simulate the real camera.
 struct CameraTimingConfig {
   /// Smear the render over the exposure along the image motion that the camera's velocity and
-  /// the true depth give (sim/sensors/motion_blur.h). The real camera: true.
-  bool motion_blur = false;
-  /// Time between the exposures of consecutive rows [s]; 0 is a global shutter. The real
-  /// camera: kD435ColourRowReadoutS.
-  double row_readout_s = 0.0;
+  /// the true depth give (sim/sensors/motion_blur.h).
+  bool motion_blur = true;
+  /// Time between the exposures of consecutive rows [s]. Assumption for the D435's rolling-
+  /// shutter OV2740 at 640 x 480: a readout of 24 ms over 480 rows.
+  double row_readout_s = 5.0e-5;
   /// Camera stamp minus the true exposure time [s], unknown to the estimator; >= 0 (the loop
   /// delivers frames in time order, so a stamp cannot precede the IMU samples already given).
   double time_offset_s = 0.0;

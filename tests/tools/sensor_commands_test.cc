@@ -78,11 +78,8 @@ TEST(SensorCommandsTest, SensorsWritesEveryImage) {
 }
 
 TEST(SensorCommandsTest, SensorsExposesTheRenderWhileMoving) {
-  // The real camera's shutter (off by default): exposed over 30 ms, rows read out in turn.
-  const std::string scenario = WriteTemporaryFile(
-      "dark_room_small_3.yaml",
-      std::string(kDarkRoom) +
-          "sensors:\n  camera_timing: {motion_blur: true, row_readout_s: 5.0e-5}\n");
+  // The D435's colour camera by default: exposed over 30 ms, rows read out in turn.
+  const std::string scenario = WriteTemporaryFile("dark_room_small_3.yaml", kDarkRoom);
   const auto exposed_render = [](const std::string& scenario_file, const std::string& out) {
     const auto r = RunDve("sensors " + scenario_file + " --out " + out +
                           " --illuminance-scales 1 --velocity 0,0.5,0 --yaw-rate 20");
@@ -95,8 +92,11 @@ TEST(SensorCommandsTest, SensorsExposesTheRenderWhileMoving) {
     return cv::norm(render, exposed, cv::NORM_L1);
   };
   EXPECT_GT(exposed_render(scenario, ::testing::TempDir() + "sensors_moving"), 0.0);  // smeared
-  // At the defaults the same motion leaves the render as it was.
-  const std::string sharp = WriteTemporaryFile("dark_room_small_4.yaml", kDarkRoom);
+  // A global shutter without smear leaves the render as it was, whatever the motion.
+  const std::string sharp = WriteTemporaryFile(
+      "dark_room_small_4.yaml",
+      std::string(kDarkRoom) +
+          "sensors:\n  camera_timing: {motion_blur: false, row_readout_s: 0}\n");
   EXPECT_EQ(exposed_render(sharp, ::testing::TempDir() + "sensors_moving_sharp"), 0.0);
   EXPECT_EQ(RunDve("sensors " + scenario + " --out " + ::testing::TempDir() +
                    "sensors_moving --velocity 1,2")

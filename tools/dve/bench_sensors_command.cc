@@ -67,11 +67,12 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
     // The models as a run makes them, every effect at its default.
     const LowLightCamera camera(scenario.sensors.camera, light_level);
     const D435DepthModel depth(scenario.sensors.depth, k, RandomStream(1, "depth_unit"));
-    // The exposure as a run with motion blur and the D435's rolling shutter integrates it
-    // (both off by default, camera_timing_config.h, so timed as the real camera has them), for
-    // a camera in flight: the default flight's 0.5 m/s, here sideways (the largest image
-    // motion: 4.6 px at 2 m over the 30 ms exposure), while turning at 0.2 rad/s.
-    const ShutterTiming shutter{scenario.sensors.camera.exposure_s, kD435ColourRowReadoutS};
+    // The exposure as a run integrates it (sensors.camera_timing), for a camera in flight: the
+    // default flight's 0.5 m/s, here sideways (the largest image motion: 4.6 px at 2 m over
+    // the 30 ms exposure), while turning at 0.2 rad/s. At rest the smear is a copy.
+    const CameraTimingConfig& timing = scenario.sensors.camera_timing;
+    const ShutterTiming shutter{timing.motion_blur ? scenario.sensors.camera.exposure_s : 0.0,
+                                timing.row_readout_s};
     const double pitch_rad_s = *pitch_rate_deg_s * 3.14159265358979323846 / 180.0;
     const CameraTwist flying{Eigen::Vector3d(0.5, 0.0, 0.0),
                              Eigen::Vector3d(pitch_rad_s, 0.2, 0.0)};

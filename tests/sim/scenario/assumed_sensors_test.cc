@@ -51,20 +51,21 @@ TEST(AssumedSensorsTest, EveryAssumedKeyFollowsItsSensorKey) {
 }
 
 TEST(AssumedSensorsTest, TheFilterAssumesTheCamerasShutter) {
-  // Off by default: a global shutter without smear, and the filter assumes the same.
-  const Scenario sharp = LoadScenarioYaml("name: sharp\n", "sharp.yaml");
-  EXPECT_EQ(sharp.estimator.filter.shutter.row_readout_s, 0.0);
-  EXPECT_EQ(sharp.estimator.filter.shutter.exposure_s, 0.0);
-  // The real camera: its readout, and the exposure's smear once motion blur is on.
-  const Scenario rolling = LoadScenarioYaml(
-      "name: rolling\nsensors:\n  camera: {exposure_s: 0.02}\n"
-      "  camera_timing: {row_readout_s: 5.0e-5, motion_blur: true}\n",
-      "rolling.yaml");
+  // The D435's colour camera by default: rows read out 50 us apart over a 30 ms exposure.
+  const Scenario rolling = LoadScenarioYaml("name: rolling\n", "rolling.yaml");
   EXPECT_EQ(rolling.estimator.filter.shutter.row_readout_s, 5.0e-5);
-  EXPECT_EQ(rolling.estimator.filter.shutter.exposure_s, 0.02);
+  EXPECT_EQ(rolling.estimator.filter.shutter.exposure_s, 0.03);
+  const Scenario other = LoadScenarioYaml(
+      "name: other\nsensors:\n  camera: {exposure_s: 0.02}\n"
+      "  camera_timing: {row_readout_s: 2.0e-5}\n",
+      "other.yaml");
+  EXPECT_EQ(other.estimator.filter.shutter.row_readout_s, 2.0e-5);
+  EXPECT_EQ(other.estimator.filter.shutter.exposure_s, 0.02);
+  // Without motion blur the exposure leaves no smear to assume.
   const Scenario unblurred = LoadScenarioYaml(
-      "name: unblurred\nsensors:\n  camera_timing: {row_readout_s: 5.0e-5}\n",
+      "name: unblurred\nsensors:\n  camera_timing: {motion_blur: false, row_readout_s: 0}\n",
       "unblurred.yaml");
+  EXPECT_EQ(unblurred.estimator.filter.shutter.row_readout_s, 0.0);
   EXPECT_EQ(unblurred.estimator.filter.shutter.exposure_s, 0.0);
 }
 
