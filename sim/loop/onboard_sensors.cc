@@ -63,7 +63,7 @@ std::optional<RgbdFrame> OnboardSensors::CaptureRgbd(double* render_s, double* m
   const cv::Mat* exposed = &rendered.color;
   if (timing_.motion_blur || timing_.row_readout_s > 0.0) {
     const TruthState& truth = plant_.Truth();
-    const ShutterTiming shutter{timing_.motion_blur ? exposure_s_ : 0.0, timing_.row_readout_s};
+    const ShutterTiming shutter{timing_.SmearS(exposure_s_), timing_.row_readout_s};
     IntegrateExposure(rendered.color, rendered.depth, rendered.intrinsics,
                       CameraTwistOnBody(truth.p_WB, truth.q_WB, truth.v_WB_W, truth.w_WB_B,
                                         onboard_camera_.X_WC()),

@@ -45,7 +45,7 @@ std::vector<Binding> Bindings(Scenario& s) {
        &shutter.row_readout_s, timing.row_readout_s},
       // The smear exists only with motion_blur; without it the exposure leaves no trace.
       {{"estimator.filter.shutter.exposure_s", "sensors.camera.exposure_s"},
-       &shutter.exposure_s, timing.motion_blur ? s.sensors.camera.exposure_s : 0.0},
+       &shutter.exposure_s, timing.SmearS(s.sensors.camera.exposure_s)},
   };
 }
 

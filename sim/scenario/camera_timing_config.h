@@ -38,6 +38,10 @@ struct CameraTimingConfig {
     a.Field("drop_probability", drop_probability);
   }
   void Validate() const;
+
+  /// The time over which the image smears, for an exposure of `exposure_s` [s]: all of it
+  /// with motion_blur, none without.
+  double SmearS(double exposure_s) const { return motion_blur ? exposure_s : 0.0; }
 };
 
 }  // namespace dve

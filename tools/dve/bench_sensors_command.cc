@@ -71,7 +71,7 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
     // default flight's 0.5 m/s, here sideways (the largest image motion: 4.6 px at 2 m over
     // the 30 ms exposure), while turning at 0.2 rad/s. At rest the smear is a copy.
     const CameraTimingConfig& timing = scenario.sensors.camera_timing;
-    const ShutterTiming shutter{timing.motion_blur ? scenario.sensors.camera.exposure_s : 0.0,
+    const ShutterTiming shutter{timing.SmearS(scenario.sensors.camera.exposure_s),
                                 timing.row_readout_s};
     const double pitch_rad_s = *pitch_rate_deg_s * 3.14159265358979323846 / 180.0;
     const CameraTwist flying{Eigen::Vector3d(0.5, 0.0, 0.0),

@@ -80,7 +80,7 @@ int RunSensors(const std::string& scenario_path, const std::string& out_dir,
   RgbdFrame frame = scene.camera->Render();
   // The exposure as a run integrates it (sensors.camera_timing), for the given motion.
   const CameraTimingConfig& timing = scenario.sensors.camera_timing;
-  const ShutterTiming shutter{timing.motion_blur ? scenario.sensors.camera.exposure_s : 0.0,
+  const ShutterTiming shutter{timing.SmearS(scenario.sensors.camera.exposure_s),
                               timing.row_readout_s};
   const Eigen::Vector3d v_WB_W(velocity[0], velocity[1], velocity[2]);
   cv::Mat exposed;
