@@ -44,6 +44,10 @@ struct Feature {
   Descriptor256 descriptor;           ///< modified BRAND descriptor
   double angle_rad = 0.0;             ///< the descriptor's orientation, image axes [rad]
   DepthTemplate depth_template{};     ///< depth shape around the keypoint (see above) [m]
+  /// How far nearly-as-good candidates of a guided match spread around uv_px: their weighted
+  /// second moment [px^2] (MatchConfig::spread_margin_sigma). Along an edge the shape repeats,
+  /// so the match says little there; the filter adds this to the pixel noise. 0 otherwise.
+  Eigen::Matrix2d match_spread_px2 = Eigen::Matrix2d::Zero();
 };
 
 using FeatureList = std::vector<Feature>;

@@ -149,13 +149,12 @@ DepthTemplate FeatureExtractor::TemplateAt(const Eigen::Vector2d& uv_px) const {
   return out;
 }
 
-double FeatureExtractor::TemplateNoiseAllowance(const Eigen::Vector2d& uv_px) const {
+double FeatureExtractor::DepthSigmaAt(const Eigen::Vector2d& uv_px) const {
   const cv::Mat& depth = brand_.depth();
   const int u = static_cast<int>(std::lround(uv_px.x()));
   const int v = static_cast<int>(std::lround(uv_px.y()));
   const float z = depth.at<float>(v, u);
-  if (!(z > 0.0f)) return 0.0;
-  return config_.match.template_noise_factor * config_.depth.DepthError(z);
+  return z > 0.0f ? config_.depth.DepthError(z) : 0.0;
 }
 
 namespace {
@@ -237,22 +236,40 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
     }
   }
   const Candidate best = candidates[best_of()];
-  if (best.cost > max_cost + (by_descriptor ? 0.0 : TemplateNoiseAllowance(best.uv))) {
-    return std::nullopt;
-  }
-  // Distinctiveness: the best grid point away from the match must be clearly worse.
-  const double exclusion2 = mc.search_exclusion_px * mc.search_exclusion_px;
-  double runner_up = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < grid_count; ++k) {
-    if ((candidates[k].uv - best.uv).squaredNorm() > exclusion2) {
-      runner_up = std::min(runner_up, candidates[k].cost);
-    }
-  }
-  if (std::isfinite(runner_up) && !(best.cost < mc.search_ratio * runner_up)) return std::nullopt;
+  const double sigma_z = by_descriptor ? 0.0 : DepthSigmaAt(best.uv);
+  if (best.cost > max_cost + mc.template_noise_factor * sigma_z) return std::nullopt;
+  const bool spread = !by_descriptor && mc.spread_margin_sigma > 0.0 && sigma_z > 0.0;
+  if (!spread && !Distinct(best, grid_count)) return std::nullopt;
   Feature match;
   match.uv_px = best.uv;
   Describe(by_descriptor ? best.brand : brand_.DescribeOriented(best.uv, query.angle_rad), match);
+  if (spread) match.match_spread_px2 = CandidateSpread(best, mc.spread_margin_sigma * sigma_z);
   return match;
+}
+
+bool FeatureExtractor::Distinct(const SearchCandidate& best, std::size_t grid_count) const {
+  const MatchConfig& mc = config_.match;
+  const double exclusion2 = mc.search_exclusion_px * mc.search_exclusion_px;
+  double runner_up = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < grid_count; ++k) {
+    const SearchCandidate& c = search_candidates_[k];
+    if ((c.uv - best.uv).squaredNorm() > exclusion2) runner_up = std::min(runner_up, c.cost);
+  }
+  return !std::isfinite(runner_up) || best.cost < mc.search_ratio * runner_up;
+}
+
+Eigen::Matrix2d FeatureExtractor::CandidateSpread(const SearchCandidate& best,
+                                                  double margin) const {
+  Eigen::Matrix2d moment = Eigen::Matrix2d::Zero();
+  double weight_sum = 0.0;
+  for (const SearchCandidate& c : search_candidates_) {
+    const double excess = (c.cost - best.cost) / margin;
+    const double w = std::exp(-0.5 * excess * excess);
+    const Eigen::Vector2d d = c.uv - best.uv;
+    moment += w * d * d.transpose();
+    weight_sum += w;
+  }
+  return moment / weight_sum;
 }
 
 }  // namespace dve

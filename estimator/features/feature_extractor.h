@@ -82,9 +82,14 @@ class FeatureExtractor : public FeatureSearch {
   void Describe(const BrandResult& brand, Feature& f) const;
   /// The depth template at a pixel (feature.h).
   DepthTemplate TemplateAt(const Eigen::Vector2d& uv_px) const;
-  /// What the D435's noise adds to a template difference at a pixel's depth [m]
-  /// (MatchConfig::template_noise_factor); 0 where the pixel has no depth.
-  double TemplateNoiseAllowance(const Eigen::Vector2d& uv_px) const;
+  /// The D435's sigma_z at a pixel's depth [m]; 0 where the pixel has no depth.
+  double DepthSigmaAt(const Eigen::Vector2d& uv_px) const;
+  /// The ratio test: `best` beats every one of the first `grid_count` candidates (the search
+  /// grid's) farther than search_exclusion_px from it by search_ratio.
+  bool Distinct(const SearchCandidate& best, std::size_t grid_count) const;
+  /// Feature::match_spread_px2 of `best` among the search's candidates, whose cost excess
+  /// weighs them with a Gaussian of sigma `margin` [cost units].
+  Eigen::Matrix2d CandidateSpread(const SearchCandidate& best, double margin) const;
   std::vector<SearchCandidate> search_candidates_;
 };
 

@@ -183,6 +183,11 @@ struct MatchConfig {
   /// feature beyond about 2 m. The ratio test still refuses an ambiguous match.
   double template_noise_factor = 1.0;
   double template_min_valid_fraction = 0.6;
+  /// A depth-shape match's spread (Feature::match_spread_px2): the window's candidates weighted
+  /// by exp(-(cost - best)^2 / (2 (m sigma_z)^2)) with m this and sigma_z the D435's at the
+  /// match, in place of the ratio test, so a slide along an edge only weakens the update
+  /// across it. 0: no spread, the ratio test as in the paper's search.
+  double spread_margin_sigma = 0.0;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -195,6 +200,7 @@ struct MatchConfig {
     a.Field("template_max_cost_m", template_max_cost_m);
     a.Field("template_noise_factor", template_noise_factor);
     a.Field("template_min_valid_fraction", template_min_valid_fraction);
+    a.Field("spread_margin_sigma", spread_margin_sigma);
   }
   void Validate() const;
 };

@@ -4,5 +4,6 @@ add_library(dve_filter
   bearing.cc
   propagation.cc
   update.cc
+  consensus.cc
   robocentric_ekf.cc)
 target_link_libraries(dve_filter PUBLIC dve_core)

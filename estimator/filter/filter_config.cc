@@ -35,6 +35,7 @@ void FilterFeatureConfig::Validate() const {
   RequireInRange("max_hamming_distance", max_hamming_distance, 0, 256);
   RequirePositive("gate_chi2", gate_chi2);
   RequireAtLeast("huber_sigma", huber_sigma, 0.0);
+  RequireAtLeast("consensus_chi2", consensus_chi2, 0.0);
   RequireAtLeast("max_misses", max_misses, 0);
   RequireAtLeast("min_spacing_px", min_spacing_px, 0.0);
   RequireAtLeast("image_margin_px", image_margin_px, 0.0);

@@ -79,6 +79,12 @@ struct FilterFeatureConfig {
   /// observation rather than the last match's: the reference then cannot creep along an edge
   /// by a pixel per frame.
   bool keep_first_descriptor = true;
+  /// One-point consensus (Civera et al. 2010) with guided matching: every slot is searched from
+  /// the prior, each match is tried alone as an update, and the one that brings most other
+  /// matches within this chi-square (2 DoF, under their pixel noise) wins. Its agreeing matches
+  /// update first; every other slot is searched again on the updated state and gated as usual.
+  /// 0 disables (the paper's sequential search and update).
+  double consensus_chi2 = 0.0;
   double bearing_random_walk = 0.0;    ///< extra bearing process noise [rad/sqrt(s)]
   double inverse_depth_random_walk = 0.0;  ///< extra inverse-depth process noise [1/m/sqrt(s)]
 
@@ -95,6 +101,7 @@ struct FilterFeatureConfig {
     a.Field("max_hamming_distance", max_hamming_distance);
     a.Field("gate_chi2", gate_chi2);
     a.Field("huber_sigma", huber_sigma);
+    a.Field("consensus_chi2", consensus_chi2);
     a.Field("max_misses", max_misses);
     a.Field("min_spacing_px", min_spacing_px);
     a.Field("image_margin_px", image_margin_px);

@@ -8,6 +8,7 @@
 
 #include "estimator/core/so3.h"
 #include "estimator/filter/bearing.h"
+#include "estimator/filter/consensus.h"
 
 namespace dve::filter {
 namespace {
@@ -93,8 +94,15 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   double chi2_sum = 0.0;
   int matched_total = 0;
   const CameraMotion camera_motion = CurrentCameraMotion();
+  // Slots in update order, and the matches agreed on before it (consensus_chi2).
+  std::vector<int> order(state_.max_features());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<std::optional<Feature>> agreed(state_.max_features());
+  if (fc.consensus_chi2 > 0.0 && search != nullptr) {
+    order = AgreedFirst(intrinsics, camera_motion, *search, agreed);
+  }
 
-  for (int i = 0; i < state_.max_features(); ++i) {
+  for (const int i : order) {
     FeatureSlot& slot = state_.slots[i];
     if (!slot.active) continue;
     ++slot.age_frames;
@@ -111,7 +119,9 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
     FeatureModality modality = slot.modality;
     int detection_index = -1;
     const SearchQuery query = MakeSearchQuery(prediction, slot, fc);
-    if (search != nullptr) {
+    if (agreed[i]) {
+      match = std::move(agreed[i]);
+    } else if (search != nullptr) {
       match = search->Search(query);
     } else {
       const int j = SearchDetection(query, detections, taken);
@@ -127,7 +137,10 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
     }
     ++report.matched[modality];
     ++matched_total;
-    const double chi2 = InnovationChi2(prediction, match->uv_px);
+    // An ambiguous match (one that slides along an edge) says little along its spread.
+    FeaturePrediction measured = prediction;
+    measured.S += match->match_spread_px2;
+    const double chi2 = InnovationChi2(measured, match->uv_px);
     if (!(chi2 <= fc.gate_chi2)) {
       ++report.gated[modality];
       ++slot.misses;
@@ -138,11 +151,12 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
     // so a match that is only roughly right cannot pull the state as hard as a good one.
     const double huber2 = fc.huber_sigma * fc.huber_sigma;
     if (fc.huber_sigma > 0.0 && chi2 > huber2) {
-      const FeaturePrediction robust =
+      FeaturePrediction robust =
           PredictFeature(state_, i, intrinsics, pixel_var * std::sqrt(chi2 / huber2), motion);
+      robust.S += match->match_spread_px2;
       ApplyPixelUpdate(i, robust, match->uv_px, state_, update_workspace_);
     } else {
-      ApplyPixelUpdate(i, prediction, match->uv_px, state_, update_workspace_);
+      ApplyPixelUpdate(i, measured, match->uv_px, state_, update_workspace_);
     }
     ++report.used[modality];
     chi2_sum += chi2;
@@ -174,6 +188,42 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   gating_failure_streak_ = (matched_total > 0 && used_total == 0) ? gating_failure_streak_ + 1 : 0;
   CheckHealth(t, true);
   return report;
+}
+
+std::vector<int> RobocentricEkf::AgreedFirst(const CameraIntrinsics& intrinsics,
+                                             const CameraMotion& camera_motion,
+                                             FeatureSearch& search,
+                                             std::vector<std::optional<Feature>>& agreed) const {
+  const FilterFeatureConfig& fc = config_.features;
+  std::vector<SlotMatch> matches;
+  std::vector<Feature> found;
+  for (int i = 0; i < state_.max_features(); ++i) {
+    const FeatureSlot& slot = state_.slots[i];
+    if (!slot.active) continue;
+    FeaturePrediction prediction =
+        PredictFeature(state_, i, intrinsics, fc.PixelVariance(slot.modality),
+                       camera_motion.SeenBy(slot.modality));
+    if (!prediction.valid || !InsideImage(prediction.uv_px, intrinsics, fc.image_margin_px)) {
+      continue;
+    }
+    std::optional<Feature> match = search.Search(MakeSearchQuery(prediction, slot, fc));
+    if (!match) continue;
+    prediction.S += match->match_spread_px2;
+    matches.push_back({i, prediction, match->uv_px});
+    found.push_back(std::move(*match));
+  }
+  std::vector<int> order;
+  std::vector<bool> first(state_.max_features(), false);
+  for (const int k : AgreeingMatches(state_, matches, fc.consensus_chi2, fc.gate_chi2)) {
+    const int slot = matches[k].slot;
+    agreed[slot] = std::move(found[k]);
+    first[slot] = true;
+    order.push_back(slot);
+  }
+  for (int i = 0; i < state_.max_features(); ++i) {
+    if (!first[i]) order.push_back(i);
+  }
+  return order;
 }
 
 void RobocentricEkf::UpdateDepth(int slot_index, const Feature& match, FrameReport& report) {

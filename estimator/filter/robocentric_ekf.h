@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 #include "estimator/core/measurements.h"
 #include "estimator/features/feature.h"
@@ -51,6 +53,12 @@ class RobocentricEkf {
   void AddNewFeatures(const FeatureList& detections, const std::vector<bool>& taken,
                       const CameraIntrinsics& intrinsics, const CameraMotion& motion,
                       FrameReport& report);
+  /// Consensus (FilterFeatureConfig::consensus_chi2): searches every slot from the prior, fills
+  /// `agreed` (by slot) with the matches that agree, and returns the slots in update order,
+  /// those first.
+  std::vector<int> AgreedFirst(const CameraIntrinsics& intrinsics,
+                               const CameraMotion& camera_motion, FeatureSearch& search,
+                               std::vector<std::optional<Feature>>& agreed) const;
   /// The camera's motion now, from the state and the latest rate, with the assumed shutter.
   CameraMotion CurrentCameraMotion() const;
   void CheckHealth(TimeNs t, bool full);

@@ -152,6 +152,50 @@ TEST(GuidedSearchTest, DepthShapeMatchesAllowForTheD435NoiseAtTheirDepth) {
   }
 }
 
+// The spread of a depth-shape match on the noisy box: long along a straight edge, where the
+// shape repeats, short at a corner, where it does not (measured: 1.4 px^2 across the edge and
+// 166 px^2 along it, 7.9 px^2 in all at the corner).
+TEST(GuidedSearchTest, ADepthShapeMatchSpreadsAlongAnEdgeNotAtACorner) {
+  FeaturesConfig config;
+  config.match.template_noise_factor = 1.5;
+  config.match.spread_margin_sigma = 0.3;
+  // Templates relative to the foreground's median: relative to the single noisy pixel, every
+  // candidate's template shifts by its own pixel's noise, and the match then spreads across
+  // the edge as well (measured: 26 px^2 across, 42 px^2 along).
+  config.depth.keypoint_depth = "foreground";
+  FeatureExtractor extractor(config);
+  const Eigen::Vector2d corner(300, 200), left_edge(300, 250);
+  const FeatureList tracked =
+      extractor.DescribeAt(NoisyBoxFrame(1, config.depth), {corner, left_edge});
+  extractor.DescribeAt(NoisyBoxFrame(2, config.depth), {});
+  const auto search = [&](const Feature& f, const Eigen::Vector2d& truth) {
+    SearchQuery query = QueryAround(f, truth + Eigen::Vector2d(1.0, 1.0), 4.0);
+    query.by_depth_shape = true;
+    query.depth_template = f.depth_template;
+    return extractor.Search(query);
+  };
+  const auto at_corner = search(tracked[0], corner);
+  const auto on_edge = search(tracked[1], left_edge);
+  ASSERT_TRUE(at_corner.has_value());
+  ASSERT_TRUE(on_edge.has_value());
+  const Eigen::Matrix2d& c = at_corner->match_spread_px2;
+  const Eigen::Matrix2d& e = on_edge->match_spread_px2;
+  // The edge is vertical: its spread runs along v, many times what it has across.
+  EXPECT_GT(e(1, 1), 30.0 * e(0, 0));
+  EXPECT_GT(e(1, 1), 50.0);
+  EXPECT_LT(c.trace(), 0.1 * e(1, 1));
+  EXPECT_LE(std::abs(on_edge->uv_px.x() - left_edge.x()), 1.0);
+  // Off by default: the paper's search and its ratio test.
+  FeatureExtractor paper(FeaturesConfig{});
+  paper.DescribeAt(NoisyBoxFrame(2, config.depth), {});
+  SearchQuery query = QueryAround(tracked[0], corner, 4.0);
+  query.by_depth_shape = true;
+  query.depth_template = tracked[0].depth_template;
+  const auto plain = paper.Search(query);
+  ASSERT_TRUE(plain.has_value());
+  EXPECT_EQ(plain->match_spread_px2, Eigen::Matrix2d::Zero());
+}
+
 TEST(GuidedSearchTest, RefusesDescriptorsWithoutContentAndAmbiguousWindows) {
   RgbdFrame flat;
   flat.color = cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));

@@ -67,6 +67,8 @@ TEST(FilterConfigTest, Features) {
                 "features.max_hamming_distance: must be in [0, 256], got 257");
   ExpectMessage([](FilterConfig& c) { c.features.gate_chi2 = 0; },
                 "features.gate_chi2: must be > 0, got 0");
+  ExpectMessage([](FilterConfig& c) { c.features.consensus_chi2 = -1; },
+                "features.consensus_chi2: must be >= 0, got -1");
   ExpectMessage([](FilterConfig& c) { c.features.max_misses = -1; },
                 "features.max_misses: must be >= 0, got -1");
   ExpectMessage([](FilterConfig& c) { c.features.min_spacing_px = -5; },
@@ -169,7 +171,7 @@ TEST(FilterConfigTest, SerializeNamesEveryFieldOnce) {
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
   // gravity + imu_noise 4 + extrinsics 4 + features 16 + depth 13 + init 9 + health 4.
-  EXPECT_EQ(collector.keys.size(), 53u);
+  EXPECT_EQ(collector.keys.size(), 54u);
   EXPECT_THAT(collector.keys, ::testing::Contains("features.gate_chi2"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.median_max_relative_sigma"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.edge_sigma_fraction"));
