@@ -53,10 +53,6 @@ estimator:
     # I_DN of the default camera model, measured by `dve calibrate dark-noise` (README).
     brand:
       dark_noise_intensity: 7.234
-    # No noise allowance on depth-shape matches (1.0 by default). Measured on seeds 1-10:
-    # both meet the ATE on 6, but without it seeds 1-5 all do, with it only 3 of them.
-    match:
-      template_noise_factor: 0.0
 pass_criteria:
   ate_rmse_max_m: 0.15               # the issue's criterion for the hand-held run
   no_divergence: true

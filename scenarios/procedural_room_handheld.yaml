@@ -52,9 +52,6 @@ estimator:
     # I_DN of the default camera model (dark_room_handheld.yaml).
     brand:
       dark_noise_intensity: 7.234
-    # As in dark_room_handheld.yaml (chosen there, in the paper's room).
-    match:
-      template_noise_factor: 0.0
 pass_criteria:
   ate_rmse_max_m: 0.15               # the issue's criterion for the hand-held run
   no_divergence: true

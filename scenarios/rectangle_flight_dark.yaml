@@ -7,11 +7,9 @@ name: rectangle_flight_dark
 description: >-
   Khattak et al. (ISVC 2018) rectangle flight in the flight arena in near-total
   darkness, D435 at 10 Hz and VN-100 at 200 Hz.
-# Measured on seeds 1-8 (README): seeds 2, 3, 5 and 6 meet every criterion, 7 misses the ATE
-# by 1 cm, 1, 4 and 8 lose their depth tracks and diverge. The file runs seed 2, the first that
-# passes, so that the regression test (tests/tools/dark_flight_comparison_test.cc) can assert
-# that this estimator passes where the vision-only one (gamma 1) fails.
-seed: 2
+# Its verdict is a rate over seeds (README "Estimator settings, measured"); the estimator keys
+# below are only the scenario's camera (I_DN) and the front end it compares (gamma).
+seed: 1
 duration_s: 60.0
 rates:
   physics_hz: 1000.0
@@ -61,13 +59,6 @@ estimator:
     # I_DN of the default camera model, measured by `dve calibrate dark-noise` (README).
     brand:
       dark_noise_intensity: 7.234
-    # Depth carries the whole flight, mostly from 2-4 m away: fill the D435's dropouts so the
-    # depth corners survive, and allow depth-shape matches 1.5 sigma_z of the D435's noise
-    # (1.0 by default; on seeds 1-8, 1.5 met every criterion on 4 and 1.0 on 3, README).
-    depth:
-      fill_holes: true
-    match:
-      template_noise_factor: 1.5
 # The issue's criteria for the paper's flight (not tuned to any run).
 pass_criteria:
   ate_rmse_max_m: 0.10               # posyaw-aligned ATE RMSE

@@ -238,12 +238,14 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
   const Candidate best = candidates[best_of()];
   const double sigma_z = by_descriptor ? 0.0 : DepthSigmaAt(best.uv);
   if (best.cost > max_cost + mc.template_noise_factor * sigma_z) return std::nullopt;
-  const bool spread = !by_descriptor && mc.spread_margin_sigma > 0.0 && sigma_z > 0.0;
+  // How far a candidate may fall short of the best and still count as nearly as good.
+  const double margin = by_descriptor ? mc.spread_margin_bits : mc.spread_margin_sigma * sigma_z;
+  const bool spread = margin > 0.0;
   if (!spread && !Distinct(best, grid_count)) return std::nullopt;
   Feature match;
   match.uv_px = best.uv;
   Describe(by_descriptor ? best.brand : brand_.DescribeOriented(best.uv, query.angle_rad), match);
-  if (spread) match.match_spread_px2 = CandidateSpread(best, mc.spread_margin_sigma * sigma_z);
+  if (spread) match.match_spread_px2 = CandidateSpread(best, margin);
   return match;
 }
 

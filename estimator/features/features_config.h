@@ -44,9 +44,10 @@ struct VisualScoreConfig {
 /// depth image in the front end.
 struct DepthScoreConfig {
   /// Fill a dropout with the median of its valid neighbours. Without it the D435 model's
-  /// dropouts at occluding edges remove most depth corners beyond 2 m. Off by default: it
-  /// made the low-light flight worse, where visual features carry the lit half (README).
-  bool fill_holes = false;
+  /// dropouts at occluding edges remove most depth corners beyond 2 m, and the dark flight
+  /// meets its criteria on 7 of seeds 1-20 instead of 17 (README "Estimator settings,
+  /// measured"); false is the paper's front end.
+  bool fill_holes = true;
   int fill_min_neighbours = 3;      ///< a dropout is filled with at least this many valid of 8
   int laplacian_neighbours = 4;     ///< 4 (cross) or 8 (3x3) neighbours in the Laplacian
   double stereo_focal_px = 384.2;   ///< focal length of the D435 depth imager (640x480) [px]
@@ -58,8 +59,9 @@ struct DepthScoreConfig {
   /// The depth a keypoint and its matches get (keypoint_depth.h), also the reference of its
   /// depth template: "pixel", the registered depth at its pixel, or where that is missing the
   /// template's first valid neighbour (the paper's reading); "foreground", the median of the
-  /// nearest cluster in a (2 keypoint_depth_radius_px + 1)^2 window, with the edge step behind it.
-  std::string keypoint_depth = "pixel";
+  /// nearest cluster in a (2 keypoint_depth_radius_px + 1)^2 window, with the edge step behind it
+  /// (the default: measured better, README "Estimator settings, measured").
+  std::string keypoint_depth = "foreground";
   int keypoint_depth_radius_px = 2;
 
   template <class Archive>
@@ -180,14 +182,18 @@ struct MatchConfig {
   double template_max_cost_m = 0.03;   ///< largest accepted mean absolute difference [m] ...
   /// ... plus this many times the D435's sigma_z at the match's depth: two noisy templates
   /// differ by about 1.1 sigma_z even at the right pixel, so a fixed limit loses every depth
-  /// feature beyond about 2 m. The ratio test still refuses an ambiguous match.
-  double template_noise_factor = 1.0;
+  /// feature beyond about 2 m. The spread (or the ratio test) still handles an ambiguous match.
+  /// 1.5, measured with fill_holes for every estimator scenario (README).
+  double template_noise_factor = 1.5;
   double template_min_valid_fraction = 0.6;
   /// A depth-shape match's spread (Feature::match_spread_px2): the window's candidates weighted
-  /// by exp(-(cost - best)^2 / (2 (m sigma_z)^2)) with m this and sigma_z the D435's at the
+  /// by exp(-(cost - best)^2 / (2 margin^2)) with margin this times the D435's sigma_z at the
   /// match, in place of the ratio test, so a slide along an edge only weakens the update
-  /// across it. 0: no spread, the ratio test as in the paper's search.
-  double spread_margin_sigma = 0.0;
+  /// along it. 0: no spread, the ratio test as in the paper's search. 0.15 measured best of
+  /// 0.05, 0.15 and 0.3 (README "Estimator settings, measured").
+  double spread_margin_sigma = 0.15;
+  /// The same for descriptor matches, with a margin of this many bits; 0: the ratio test.
+  double spread_margin_bits = 0.0;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -201,6 +207,7 @@ struct MatchConfig {
     a.Field("template_noise_factor", template_noise_factor);
     a.Field("template_min_valid_fraction", template_min_valid_fraction);
     a.Field("spread_margin_sigma", spread_margin_sigma);
+    a.Field("spread_margin_bits", spread_margin_bits);
   }
   void Validate() const;
 };

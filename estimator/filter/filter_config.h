@@ -83,8 +83,8 @@ struct FilterFeatureConfig {
   /// the prior, each match is tried alone as an update, and the one that brings most other
   /// matches within this chi-square (2 DoF, under their pixel noise) wins. Its agreeing matches
   /// update first; every other slot is searched again on the updated state and gated as usual.
-  /// 0 disables (the paper's sequential search and update).
-  double consensus_chi2 = 0.0;
+  /// 0 disables (the paper's sequential search and update); the default is the gate's 99 %.
+  double consensus_chi2 = 9.21;
   double bearing_random_walk = 0.0;    ///< extra bearing process noise [rad/sqrt(s)]
   double inverse_depth_random_walk = 0.0;  ///< extra inverse-depth process noise [1/m/sqrt(s)]
 
@@ -207,6 +207,9 @@ struct FilterInitConfig {
   double yaw_sigma = 1e-3;            ///< initial sigma of yaw [rad]
   double roll_pitch_sigma = 0.02;     ///< initial sigma of roll and pitch [rad]
   double velocity_sigma = 0.05;       ///< initial sigma of v [m/s]
+  /// Initial sigmas of the biases. A scenario fills them from its IMU (turn-on bias, in-run
+  /// stability and what the static window leaves of the white noise, sim/scenario/
+  /// assumed_sensors.h); these defaults are for an IMU nothing is known of (ROVIO's order).
   double gyro_bias_sigma = 0.01;      ///< initial sigma of b_g [rad/s]
   double accel_bias_sigma = 0.05;     ///< initial sigma of b_a [m/s^2]
 

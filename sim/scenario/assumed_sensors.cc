@@ -1,5 +1,7 @@
 #include "sim/scenario/assumed_sensors.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace dve {
@@ -12,6 +14,17 @@ struct Binding {
   double sensor;
 };
 
+/// How far an IMU bias may be from zero when the estimator starts from the true state, which
+/// gives it no bias: the turn-on bias and the in-run bias stability, and what a static window
+/// of `static_duration_s` leaves of the white noise `noise_density`, in quadrature. At least
+/// 1e-9 (a noise-free IMU), so that the sigma stays positive.
+double StartingBiasSigma(double turn_on_sigma, double instability, double noise_density,
+                         double static_duration_s) {
+  double var = turn_on_sigma * turn_on_sigma + instability * instability;
+  if (static_duration_s > 0.0) var += noise_density * noise_density / static_duration_s;
+  return std::max(std::sqrt(var), 1e-9);
+}
+
 std::vector<Binding> Bindings(Scenario& s) {
   const DepthNoiseConfig& d = s.sensors.depth;
   const ImuConfig& imu = s.sensors.imu;
@@ -20,6 +33,7 @@ std::vector<Binding> Bindings(Scenario& s) {
   FilterImuNoiseConfig& filter_imu = s.estimator.filter.imu_noise;
   FilterShutterConfig& shutter = s.estimator.filter.shutter;
   const CameraTimingConfig& timing = s.sensors.camera_timing;
+  FilterInitConfig& init = s.estimator.filter.init;
   return {
       {{"estimator.features.depth.stereo_focal_px", "sensors.depth.stereo_focal_px"},
        &score.stereo_focal_px, d.stereo_focal_px},
@@ -41,6 +55,16 @@ std::vector<Binding> Bindings(Scenario& s) {
        &filter_imu.accel_noise_density, imu.accel_noise_density},
       {{"estimator.filter.imu_noise.accel_bias_random_walk", "sensors.imu.accel_bias_random_walk"},
        &filter_imu.accel_bias_random_walk, imu.accel_bias_random_walk},
+      {{"estimator.filter.init.gyro_bias_sigma",
+        "sensors.imu.gyro_turn_on_bias_sigma, gyro_bias_instability, gyro_noise_density"},
+       &init.gyro_bias_sigma,
+       StartingBiasSigma(imu.gyro_turn_on_bias_sigma, imu.gyro_bias_instability,
+                         imu.gyro_noise_density, init.static_duration_s)},
+      {{"estimator.filter.init.accel_bias_sigma",
+        "sensors.imu.accel_turn_on_bias_sigma, accel_bias_instability, accel_noise_density"},
+       &init.accel_bias_sigma,
+       StartingBiasSigma(imu.accel_turn_on_bias_sigma, imu.accel_bias_instability,
+                         imu.accel_noise_density, init.static_duration_s)},
       {{"estimator.filter.shutter.row_readout_s", "sensors.camera_timing.row_readout_s"},
        &shutter.row_readout_s, timing.row_readout_s},
       // The smear exists only with motion_blur; without it the exposure leaves no trace.

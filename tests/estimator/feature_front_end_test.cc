@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <opencv2/core.hpp>
 
 #include "estimator/estimator.h"
@@ -185,8 +187,10 @@ TEST(GuidedSearchTest, ADepthShapeMatchSpreadsAlongAnEdgeNotAtACorner) {
   EXPECT_GT(e(1, 1), 50.0);
   EXPECT_LT(c.trace(), 0.1 * e(1, 1));
   EXPECT_LE(std::abs(on_edge->uv_px.x() - left_edge.x()), 1.0);
-  // Off by default: the paper's search and its ratio test.
-  FeatureExtractor paper(FeaturesConfig{});
+  // Off: the paper's search and its ratio test.
+  FeaturesConfig paper_config;
+  paper_config.match.spread_margin_sigma = 0.0;
+  FeatureExtractor paper(paper_config);
   paper.DescribeAt(NoisyBoxFrame(2, config.depth), {});
   SearchQuery query = QueryAround(tracked[0], corner, 4.0);
   query.by_depth_shape = true;
@@ -200,10 +204,21 @@ TEST(GuidedSearchTest, RefusesDescriptorsWithoutContentAndAmbiguousWindows) {
   RgbdFrame flat;
   flat.color = cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
   flat.depth = cv::Mat(480, 640, CV_32FC1, cv::Scalar(2.0f));
-  FeatureExtractor extractor(FeaturesConfig{});
+  FeaturesConfig paper_config;
+  paper_config.match.spread_margin_sigma = 0.0;
+  FeatureExtractor extractor(paper_config);
   extractor.Extract(flat);
   Feature empty;  // no bits set: it would match every pixel of a flat wall
   EXPECT_FALSE(extractor.Search(QueryAround(empty, {320, 240}, 2.0)).has_value());
+  // With the spread (the default) the depth shape matches anywhere on the wall, and the match
+  // says so: it spreads over the whole window (radius 8 px, 16 px^2 a side), so it carries
+  // almost no weight in the filter.
+  FeatureExtractor spread(FeaturesConfig{});
+  spread.Extract(flat);
+  const auto anywhere = spread.Search(QueryAround(empty, {320, 240}, 2.0));
+  ASSERT_TRUE(anywhere.has_value());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(anywhere->match_spread_px2);
+  EXPECT_GT(axes.eigenvalues().minCoeff(), 10.0);
   Feature some;
   for (int i = 0; i < 64; ++i) some.descriptor.set(4 * i);
   // Every pixel of the flat frame is equally far from it: nothing is distinct.

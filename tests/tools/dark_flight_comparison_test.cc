@@ -1,14 +1,13 @@
-// The dark rectangle flight (rectangle_flight_dark, 60 s, 640 x 480) as a study over seeds 1-12,
+// The dark rectangle flight (rectangle_flight_dark, 60 s, 640 x 480) as a study over seeds 1-8,
 // with the multimodal front end the scenario sets (gamma 0.5) and made vision-only (gamma 1):
 // the harness must tell the two apart on their rates, not on one chosen seed.
 //
-// Measured (`dve study tests/data/studies/dark_flight_comparison.yaml`): the vision-only
-// estimator diverged at 7.99 s on all 6 seeds of the earlier study (nothing to track in the
-// dark); the multimodal one reached the end of the flight on 3 of 12 (seeds 5, 10, 11; 2 met
-// every criterion), 25 % [9 %, 53 %], and was lost on the others after 3.1-27 s. Each
-// perturbation of the sensors' noise reshuffles which seeds survive (README, "Which effect
-// moves the estimator"), so the bound is on the rate: at 25 % a study of 12 reaches the end at
-// least once with probability 0.97.
+// Measured over seeds 1-20 (`dve study` of the scenario, README "Estimator settings,
+// measured"): the multimodal estimator meets every criterion on 17 (85 % [64 %, 95 %] Wilson)
+// and reaches the end on all 20; of seeds 1-8 it meets them on 6 and reaches the end on 8. The
+// vision-only one meets them on none of the 20: it is lost or diverges after 7-18 s, with
+// nothing to track in the dark. At 85 % a study of 8 meets the criteria at least 5 times with
+// probability 0.98.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -25,10 +24,15 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunDve;
 
+constexpr int kSeeds = 8;
+constexpr int kMultimodalReachedTheEndMin = 7;
+constexpr int kMultimodalPassedMin = 5;
+
 struct CellRuns {
   int runs = 0;
+  int passed = 0;           ///< outcome pass: every criterion met
   int reached_the_end = 0;  ///< outcome pass or criteria_missed
-  int stopped_before_10_s = 0;
+  int stopped_before_30_s = 0;  ///< lost or diverged in the first half of the flight
 };
 
 CellRuns Read(const std::string& cell_dir) {
@@ -39,15 +43,16 @@ CellRuns Read(const std::string& cell_dir) {
     const nlohmann::json result = nlohmann::json::parse(file);
     ++cell.runs;
     const std::string outcome = result["outcome"];
+    cell.passed += outcome == "pass";
     if (outcome == "pass" || outcome == "criteria_missed") ++cell.reached_the_end;
-    if ((outcome == "diverged" || outcome == "lost") && result["end_t_s"] < 10.0) {
-      ++cell.stopped_before_10_s;
+    if ((outcome == "diverged" || outcome == "lost") && result["end_t_s"] < 30.0) {
+      ++cell.stopped_before_30_s;
     }
   }
   return cell;
 }
 
-TEST(DarkFlightComparisonTest, MultimodalOutlastsVisionOnlyOnTheRate) {
+TEST(DarkFlightComparisonTest, MultimodalBeatsVisionOnlyOnThePassRate) {
   const std::string out = ::testing::TempDir() + "dark_flight_comparison";
   fs::remove_all(out);
   const auto study =
@@ -55,14 +60,15 @@ TEST(DarkFlightComparisonTest, MultimodalOutlastsVisionOnlyOnTheRate) {
   ASSERT_EQ(study.exit_code, 0) << study.output;
   const CellRuns multimodal = Read(out + "/runs/cell_000");
   const CellRuns vision_only = Read(out + "/runs/cell_001");
-  ASSERT_EQ(multimodal.runs, 12);
-  ASSERT_EQ(vision_only.runs, 12);
+  ASSERT_EQ(multimodal.runs, kSeeds);
+  ASSERT_EQ(vision_only.runs, kSeeds);
   // Vision-only: in the dark the filter runs on the IMU alone until it gives up, on every seed.
-  EXPECT_EQ(vision_only.stopped_before_10_s, 12);
-  EXPECT_EQ(vision_only.reached_the_end, 0);
-  // Multimodal: depth landmarks carry it through the whole flight on some seeds.
-  EXPECT_GE(multimodal.reached_the_end, 1);
-  EXPECT_GT(multimodal.reached_the_end, vision_only.reached_the_end);
+  EXPECT_EQ(vision_only.stopped_before_30_s, kSeeds);
+  EXPECT_EQ(vision_only.passed, 0);
+  // Multimodal: depth landmarks carry it through the flight and meet every criterion on most.
+  EXPECT_GE(multimodal.reached_the_end, kMultimodalReachedTheEndMin) << study.output;
+  EXPECT_GE(multimodal.passed, kMultimodalPassedMin) << study.output;
+  EXPECT_GT(multimodal.passed, vision_only.passed);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // CI runs of the paper's flight, the default scenario (rectangle_flight_lowlight) flown on the
 // estimate:
-//  - as it stands (60 s, 640 x 480, seed 1), which must pass every criterion of the scenario:
-//    the regression that fails CI when the estimator gets worse;
+//  - as it stands (60 s, 640 x 480), with the hand-held dark room, over seeds 1-4 each as a
+//    study: the regression that fails CI when the estimator's rates get worse;
 //  - shortened and at reduced resolution through `dve run`, which checks the outputs and the
 //    --video MP4 and that the exit code is the verdict of result.json (its 14 s are too short for the drift
 //    criterion, measured 1.61 % against 1.5 %, so this one is expected to fail them).
@@ -15,7 +15,6 @@
 
 #include <opencv2/videoio.hpp>
 
-#include "sim/run/run_scenario.h"
 #include "sim/scenario/scenario_yaml.h"
 #include "tests/test_utilities/run_dve.h"
 
@@ -37,20 +36,40 @@ Scenario Reduced() {
   return s;
 }
 
-TEST(EstimatorFlightRegressionTest, DefaultScenarioPassesEveryCriterion) {
-  RunOptions options;
-  options.out_dir = ::testing::TempDir() + "estimator_flight_default";
-  std::filesystem::remove_all(options.out_dir);
-  const RunResult result =
-      RunScenario(LoadScenarioFile("scenarios/rectangle_flight_lowlight.yaml"), options);
-  EXPECT_EQ(result.outcome, RunOutcome::kPass) << result.reason;
-  std::vector<std::string> names;
-  for (const CriterionResult& c : result.criteria) {
-    names.push_back(c.name);
-    EXPECT_TRUE(c.passed) << c.name << ": " << c.measured;
+// Outcomes of one study cell's runs, from their result.json.
+struct CellOutcomes {
+  int runs = 0;
+  int passed = 0;
+};
+
+CellOutcomes ReadCell(const std::string& cell_dir) {
+  CellOutcomes cell;
+  for (const auto& entry : std::filesystem::directory_iterator(cell_dir)) {
+    if (!entry.is_directory()) continue;
+    std::ifstream file(entry.path() / "result.json");
+    const nlohmann::json result = nlohmann::json::parse(file);
+    ++cell.runs;
+    cell.passed += result["outcome"] == "pass";
   }
-  EXPECT_THAT(names, ::testing::ElementsAre("tracking_rms_max_m", "ate_rmse_max_m",
-                                            "final_drift_max_percent", "no_divergence"));
+  return cell;
+}
+
+TEST(EstimatorFlightRegressionTest, TheEstimatorScenariosPassAtTheirMeasuredRates) {
+  const std::string out = ::testing::TempDir() + "estimator_scenarios";
+  std::filesystem::remove_all(out);
+  const auto study =
+      RunDve("study tests/data/studies/estimator_scenarios.yaml --jobs 2 --out " + out);
+  ASSERT_EQ(study.exit_code, 0) << study.output;
+  const CellOutcomes lowlight = ReadCell(out + "/runs/cell_000");
+  const CellOutcomes handheld = ReadCell(out + "/runs/cell_001");
+  ASSERT_EQ(lowlight.runs, 4);
+  ASSERT_EQ(handheld.runs, 4);
+  // Measured over seeds 1-20 (README "Estimator settings, measured"): the default scenario
+  // meets its criteria on 15 (75 % [53 %, 89 %] Wilson), the dark room on 19 (95 % [76 %,
+  // 99 %]); seeds 1-4 on all four, both. The bounds hold for a change that keeps the rates with
+  // probability 0.95 (at least two of four at 75 %) and 0.99 (three of four at 95 %).
+  EXPECT_GE(lowlight.passed, 2) << study.output;
+  EXPECT_GE(handheld.passed, 3) << study.output;
 }
 
 TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCriteria) {

@@ -26,15 +26,16 @@ std::string ReadText(const std::string& path) {
 }
 
 // The default scenario at 160 x 120 with a gyro bias of about 6 deg/s that the filter is not
-// told of (its turn-on bias prior is the default, far smaller): it cannot hold attitude. Seed 1
-// diverged at 12.7 s ("implausible speed"); 3 deg/s no longer made it diverge within 30 s once
-// the sensor models were corrected.
+// told of (its initial bias sigma is set 100 times smaller, overriding what the IMU's spec would
+// give it): it cannot hold attitude. 3 deg/s no longer made it diverge within 30 s once the
+// sensor models were corrected.
 Scenario BiasedDefault(double lost_error_m) {
   return LoadScenarioFile("scenarios/rectangle_flight_lowlight.yaml",
                           {{"render.width_px", "160"},
                            {"render.height_px", "120"},
                            {"duration_s", "30"},
                            {"sensors.imu.gyro_turn_on_bias_sigma", "0.1"},
+                           {"estimator.filter.init.gyro_bias_sigma", "0.001"},
                            {"outcome.lost_error_m", std::to_string(lost_error_m)},
                            {"outcome.detect_crashes", "false"}});
 }

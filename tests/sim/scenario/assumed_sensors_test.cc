@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "sim/scenario/scenario_yaml.h"
 
 namespace dve {
@@ -47,7 +49,27 @@ TEST(AssumedSensorsTest, EveryAssumedKeyFollowsItsSensorKey) {
   EXPECT_EQ(d.stereo_focal_px, 424.2);
   EXPECT_EQ(d.stereo_baseline_m, 0.055);
   EXPECT_EQ(d.stereo_subpixel_px, 0.1);
-  EXPECT_EQ(AssumedSensorKeys().size(), 12u);
+  EXPECT_EQ(AssumedSensorKeys().size(), 14u);
+}
+
+TEST(AssumedSensorsTest, TheFilterStartsWithTheBiasUncertaintyTheImuSpecGives) {
+  // The VN-100 by default: no turn-on bias, 10 deg/h and 0.04 mg in-run stability, and what a
+  // 1 s static window leaves of the white noise.
+  const Scenario vn100 = LoadScenarioYaml("name: vn100\n", "vn100.yaml");
+  const FilterInitConfig& init = vn100.estimator.filter.init;
+  EXPECT_NEAR(init.gyro_bias_sigma, std::hypot(4.8481368e-5, 6.11e-5), 1e-12);
+  EXPECT_NEAR(init.accel_bias_sigma, std::hypot(3.92266e-4, 1.37e-3), 1e-12);
+  // A turn-on bias and a longer static window.
+  const Scenario turn_on = LoadScenarioYaml(
+      "name: turn_on\n"
+      "sensors:\n  imu: {gyro_turn_on_bias_sigma: 0.01, accel_turn_on_bias_sigma: 0.05,\n"
+      "                  gyro_bias_instability: 0, accel_bias_instability: 0}\n"
+      "estimator:\n  filter:\n    init: {static_duration_s: 4.0}\n",
+      "turn_on.yaml");
+  EXPECT_NEAR(turn_on.estimator.filter.init.gyro_bias_sigma,
+              std::hypot(0.01, 6.11e-5 / 2.0), 1e-12);
+  EXPECT_NEAR(turn_on.estimator.filter.init.accel_bias_sigma,
+              std::hypot(0.05, 1.37e-3 / 2.0), 1e-12);
 }
 
 TEST(AssumedSensorsTest, TheFilterAssumesTheCamerasShutter) {

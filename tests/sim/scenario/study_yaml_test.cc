@@ -46,14 +46,14 @@ TEST(StudyYamlTest, TheShippedStudiesLoad) {
 }
 
 // The estimator settings' studies (README "Estimator settings"): each loads with every cell's
-// scenario, over seeds 1-20 of one scenario.
+// scenario, over seeds 1-20.
 TEST(StudyYamlTest, TheEstimatorSettingsStudiesLoad) {
   int studies = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator("scenarios/studies/estimator_settings")) {
     SCOPED_TRACE(entry.path().string());
     const StudyConfig study = LoadStudyFile(entry.path().string());
-    EXPECT_EQ(study.scenarios.size(), 1u);
+    EXPECT_GE(study.scenarios.size(), 1u);
     EXPECT_EQ(study.seeds.size(), 20u);
     ++studies;
   }
