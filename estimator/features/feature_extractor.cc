@@ -238,8 +238,9 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
   const Candidate best = candidates[best_of()];
   const double sigma_z = by_descriptor ? 0.0 : DepthSigmaAt(best.uv);
   if (best.cost > max_cost + mc.template_noise_factor * sigma_z) return std::nullopt;
-  // How far a candidate may fall short of the best and still count as nearly as good.
-  const double margin = by_descriptor ? mc.spread_margin_bits : mc.spread_margin_sigma * sigma_z;
+  // How far a depth-shape candidate may fall short of the best and still count as nearly as
+  // good; descriptor matches keep the ratio test.
+  const double margin = by_descriptor ? 0.0 : mc.spread_margin_sigma * sigma_z;
   const bool spread = margin > 0.0;
   if (!spread && !Distinct(best, grid_count)) return std::nullopt;
   Feature match;

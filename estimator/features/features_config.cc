@@ -71,7 +71,6 @@ void MatchConfig::Validate() const {
   RequirePositive("template_max_cost_m", template_max_cost_m);
   RequireAtLeast("template_noise_factor", template_noise_factor, 0.0);
   RequireAtLeast("spread_margin_sigma", spread_margin_sigma, 0.0);
-  RequireAtLeast("spread_margin_bits", spread_margin_bits, 0.0);
   RequireInRange("template_min_valid_fraction", template_min_valid_fraction, 0.0, 1.0);
 }
 

@@ -192,8 +192,6 @@ struct MatchConfig {
   /// along it. 0: no spread, the ratio test as in the paper's search. 0.15 measured best of
   /// 0.05, 0.15 and 0.3 (README "Estimator settings, measured").
   double spread_margin_sigma = 0.15;
-  /// The same for descriptor matches, with a margin of this many bits; 0: the ratio test.
-  double spread_margin_bits = 0.0;
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -207,7 +205,6 @@ struct MatchConfig {
     a.Field("template_noise_factor", template_noise_factor);
     a.Field("template_min_valid_fraction", template_min_valid_fraction);
     a.Field("spread_margin_sigma", spread_margin_sigma);
-    a.Field("spread_margin_bits", spread_margin_bits);
   }
   void Validate() const;
 };
