@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace dve::testing {
 
@@ -27,6 +29,28 @@ inline std::map<std::string, std::string> StudyResults(const std::string& dir) {
     }
   }
   return results;
+}
+
+/// How the runs of one study cell (runs/cell_NNN) ended, from their result.json.
+struct CellOutcomes {
+  int runs = 0;
+  int passed = 0;           ///< outcome pass: every criterion met
+  int reached_the_end = 0;  ///< outcome pass or criteria_missed
+  std::vector<double> stopped_at_s;  ///< end_t_s of each lost or diverged run [s]
+};
+
+inline CellOutcomes ReadCellOutcomes(const std::filesystem::path& cell_dir) {
+  CellOutcomes cell;
+  for (const auto& entry : std::filesystem::directory_iterator(cell_dir)) {
+    if (!entry.is_directory()) continue;
+    const nlohmann::json result = nlohmann::json::parse(ReadBytes(entry.path() / "result.json"));
+    ++cell.runs;
+    const std::string outcome = result["outcome"];
+    cell.passed += outcome == "pass";
+    if (outcome == "pass" || outcome == "criteria_missed") ++cell.reached_the_end;
+    if (outcome == "diverged" || outcome == "lost") cell.stopped_at_s.push_back(result["end_t_s"]);
+  }
+  return cell;
 }
 
 }  // namespace dve::testing

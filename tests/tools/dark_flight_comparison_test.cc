@@ -11,45 +11,29 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "tests/test_utilities/run_dve.h"
+#include "tests/test_utilities/study_results.h"
 
 namespace dve {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CellOutcomes;
+using testing::ReadCellOutcomes;
 using testing::RunDve;
 
 constexpr int kSeeds = 8;
 constexpr int kMultimodalReachedTheEndMin = 7;
 constexpr int kMultimodalPassedMin = 5;
 
-struct CellRuns {
-  int runs = 0;
-  int passed = 0;           ///< outcome pass: every criterion met
-  int reached_the_end = 0;  ///< outcome pass or criteria_missed
-  int stopped_before_30_s = 0;  ///< lost or diverged in the first half of the flight
-};
-
-CellRuns Read(const std::string& cell_dir) {
-  CellRuns cell;
-  for (const auto& entry : fs::directory_iterator(cell_dir)) {
-    if (!entry.is_directory()) continue;
-    std::ifstream file(entry.path() / "result.json");
-    const nlohmann::json result = nlohmann::json::parse(file);
-    ++cell.runs;
-    const std::string outcome = result["outcome"];
-    cell.passed += outcome == "pass";
-    if (outcome == "pass" || outcome == "criteria_missed") ++cell.reached_the_end;
-    if ((outcome == "diverged" || outcome == "lost") && result["end_t_s"] < 30.0) {
-      ++cell.stopped_before_30_s;
-    }
-  }
-  return cell;
+// Lost or diverged in the first half of the flight.
+int StoppedBefore30s(const CellOutcomes& cell) {
+  return static_cast<int>(std::count_if(cell.stopped_at_s.begin(), cell.stopped_at_s.end(),
+                                        [](double t) { return t < 30.0; }));
 }
 
 TEST(DarkFlightComparisonTest, MultimodalBeatsVisionOnlyOnThePassRate) {
@@ -58,12 +42,12 @@ TEST(DarkFlightComparisonTest, MultimodalBeatsVisionOnlyOnThePassRate) {
   const auto study =
       RunDve("study tests/data/studies/dark_flight_comparison.yaml --jobs 2 --out " + out);
   ASSERT_EQ(study.exit_code, 0) << study.output;
-  const CellRuns multimodal = Read(out + "/runs/cell_000");
-  const CellRuns vision_only = Read(out + "/runs/cell_001");
+  const CellOutcomes multimodal = ReadCellOutcomes(out + "/runs/cell_000");
+  const CellOutcomes vision_only = ReadCellOutcomes(out + "/runs/cell_001");
   ASSERT_EQ(multimodal.runs, kSeeds);
   ASSERT_EQ(vision_only.runs, kSeeds);
   // Vision-only: in the dark the filter runs on the IMU alone until it gives up, on every seed.
-  EXPECT_EQ(vision_only.stopped_before_30_s, kSeeds);
+  EXPECT_EQ(StoppedBefore30s(vision_only), kSeeds);
   EXPECT_EQ(vision_only.passed, 0);
   // Multimodal: depth landmarks carry it through the flight and meet every criterion on most.
   EXPECT_GE(multimodal.reached_the_end, kMultimodalReachedTheEndMin) << study.output;

@@ -17,11 +17,14 @@
 
 #include "sim/scenario/scenario_yaml.h"
 #include "tests/test_utilities/run_dve.h"
+#include "tests/test_utilities/study_results.h"
 
 namespace dve {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::CellOutcomes;
+using testing::ReadCellOutcomes;
 using testing::RunDve;
 using testing::WriteTemporaryFile;
 
@@ -36,32 +39,14 @@ Scenario Reduced() {
   return s;
 }
 
-// Outcomes of one study cell's runs, from their result.json.
-struct CellOutcomes {
-  int runs = 0;
-  int passed = 0;
-};
-
-CellOutcomes ReadCell(const std::string& cell_dir) {
-  CellOutcomes cell;
-  for (const auto& entry : std::filesystem::directory_iterator(cell_dir)) {
-    if (!entry.is_directory()) continue;
-    std::ifstream file(entry.path() / "result.json");
-    const nlohmann::json result = nlohmann::json::parse(file);
-    ++cell.runs;
-    cell.passed += result["outcome"] == "pass";
-  }
-  return cell;
-}
-
 TEST(EstimatorFlightRegressionTest, TheEstimatorScenariosPassAtTheirMeasuredRates) {
   const std::string out = ::testing::TempDir() + "estimator_scenarios";
   std::filesystem::remove_all(out);
   const auto study =
       RunDve("study tests/data/studies/estimator_scenarios.yaml --jobs 2 --out " + out);
   ASSERT_EQ(study.exit_code, 0) << study.output;
-  const CellOutcomes lowlight = ReadCell(out + "/runs/cell_000");
-  const CellOutcomes handheld = ReadCell(out + "/runs/cell_001");
+  const CellOutcomes lowlight = ReadCellOutcomes(out + "/runs/cell_000");
+  const CellOutcomes handheld = ReadCellOutcomes(out + "/runs/cell_001");
   ASSERT_EQ(lowlight.runs, 4);
   ASSERT_EQ(handheld.runs, 4);
   // Measured over seeds 1-20 (README "Estimator settings, measured"): the default scenario
