@@ -2,10 +2,48 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
 
 #include "estimator/core/assert.h"
 
 namespace dve {
+
+namespace {
+
+/// valid[u] = number of pixels with a return among the 8 neighbours of inner pixel u of a row
+/// (1 .. cols - 2), branch-free so that it vectorises: most holes are in large invalid areas
+/// (beyond the D435's range) and are settled by this count alone.
+void CountValidNeighbours(const float* up, const float* mid, const float* down, int cols,
+                          std::uint8_t* valid) {
+  for (int u = 1; u + 1 < cols; ++u) {
+    valid[u] = static_cast<std::uint8_t>((up[u - 1] > 0.0f) + (up[u] > 0.0f) + (up[u + 1] > 0.0f) +
+                                         (mid[u - 1] > 0.0f) + (mid[u + 1] > 0.0f) +
+                                         (down[u - 1] > 0.0f) + (down[u] > 0.0f) +
+                                         (down[u + 1] > 0.0f));
+  }
+}
+
+/// Sorts eight values ascending with a 19-comparator network, branch-free: a selection by
+/// comparisons mispredicts on every hole. (It sorts all 256 inputs of 0s and 1s, and so, by
+/// the 0-1 principle, every input.)
+void SortEight(std::array<float, 8>& a) {
+  // Written out so that the eight values stay in registers.
+  const auto order = [&a](int i, int j) {
+    const float lo = std::min(a[i], a[j]), hi = std::max(a[i], a[j]);
+    a[i] = lo;
+    a[j] = hi;
+  };
+  order(0, 2), order(1, 3), order(4, 6), order(5, 7);
+  order(0, 4), order(1, 5), order(2, 6), order(3, 7);
+  order(0, 1), order(2, 3), order(4, 5), order(6, 7);
+  order(2, 4), order(3, 5);
+  order(1, 4), order(3, 6);
+  order(1, 2), order(3, 4), order(5, 6);
+}
+
+}  // namespace
 
 void FillDepthHoles(const cv::Mat& depth, int min_valid_neighbours, cv::Mat& out) {
   DVE_DEMAND(depth.type() == CV_32FC1);
@@ -13,31 +51,21 @@ void FillDepthHoles(const cv::Mat& depth, int min_valid_neighbours, cv::Mat& out
   DVE_DEMAND(out.data == nullptr || out.data != depth.data);
   depth.copyTo(out);
   const int rows = depth.rows, cols = depth.cols;
-  // A pixel misses at most 8 - min_valid_neighbours neighbours; past that it stays a hole. The
-  // early exit keeps large invalid areas (beyond the D435's range) cheap.
-  const int max_missing = 8 - min_valid_neighbours;
+  std::vector<std::uint8_t> valid_count(cols);
   for (int v = 1; v < rows - 1; ++v) {
     const float* up = depth.ptr<float>(v - 1);
     const float* mid = depth.ptr<float>(v);
     const float* down = depth.ptr<float>(v + 1);
     float* out_row = out.ptr<float>(v);
+    CountValidNeighbours(up, mid, down, cols, valid_count.data());
     for (int u = 1; u < cols - 1; ++u) {
-      if (mid[u] > 0.0f) continue;
-      const std::array<float, 8> neighbours = {up[u - 1], up[u],     up[u + 1],   mid[u - 1],
-                                               mid[u + 1], down[u - 1], down[u], down[u + 1]};
-      std::array<float, 8> valid{};
-      int valid_count = 0, missing = 0;
-      for (const float z : neighbours) {
-        if (z > 0.0f) {
-          valid[valid_count++] = z;
-        } else if (++missing > max_missing) {
-          break;
-        }
-      }
-      if (missing > max_missing) continue;
-      const auto median = valid.begin() + valid_count / 2;
-      std::nth_element(valid.begin(), median, valid.begin() + valid_count);
-      out_row[u] = *median;
+      if (mid[u] > 0.0f || valid_count[u] < min_valid_neighbours) continue;
+      std::array<float, 8> sorted = {up[u - 1], up[u],     up[u + 1],   mid[u - 1],
+                                     mid[u + 1], down[u - 1], down[u], down[u + 1]};
+      // Invalid neighbours sort last: the valid ones are then the first valid_count[u].
+      for (float& z : sorted) z = z > 0.0f ? z : std::numeric_limits<float>::infinity();
+      SortEight(sorted);
+      out_row[u] = sorted[valid_count[u] / 2];
     }
   }
 }

@@ -70,11 +70,11 @@ std::optional<RgbdFrame> OnboardSensors::CaptureRgbd(double* render_s, double* m
                       shutter, exposed_);
     exposed = &exposed_;
   }
-  camera_.Apply(*exposed, camera_stream_, camera_image_);
+  camera_.ApplyShown(*exposed, camera_stream_, camera_bgr_);
   RgbdFrame frame;
   frame.t = rendered.t + SecondsToNs(delay_s);
   frame.intrinsics = rendered.intrinsics;
-  frame.color = camera_image_.bgr;
+  frame.color = camera_bgr_;
   depth_model_.Apply(rendered.depth, rendered.intrinsics, depth_stream_, frame.depth, nullptr);
   if (models_s) *models_s = SecondsSince(start);
   last_render_mean_grey_ = MeanGrey(rendered.color) * onboard_camera_.light_level();

@@ -64,8 +64,8 @@ class OnboardSensors {
   RandomStream camera_stream_;
   RandomStream depth_stream_;
   RandomStream timing_stream_;
-  cv::Mat exposed_;           // the smeared render; with camera_image_, reused between frames
-  CameraImage camera_image_;
+  cv::Mat exposed_;           // the smeared render; with camera_bgr_, reused between frames
+  cv::Mat camera_bgr_;
   double last_mean_grey_ = 0.0;
   double last_render_mean_grey_ = 0.0;
   cv::Mat last_true_depth_;

@@ -301,14 +301,32 @@ void OcclusionRow(const float* z, const float* xs, float shift, float reach, int
     const float seen_at = xs[c] + shift / z[c];
     right_x[c] = z[c] > 0.0f ? seen_at : std::numeric_limits<float>::infinity();
   }
-  float covered_from = std::numeric_limits<float>::infinity();
-  for (int c = n - 1; c >= 0; --c) {
+  constexpr float kNever = std::numeric_limits<float>::infinity();
+  const auto hide = [&](int c, float covered_from) {
     const float x = right_x[c];
-    if (x > covered_from - reach && x != std::numeric_limits<float>::infinity()) {
+    if (x > covered_from - reach && x != kNever) {
       out[c] = 0.0f;
       fate[c] = std::uint8_t(DepthPixelFate::kOcclusionShadow);
     }
-    covered_from = std::min(covered_from, x);
+  };
+  // The smallest x right of each pixel, in blocks of four from the right: within a block the
+  // running minimum does not wait for the blocks to its right, so that only one min per block
+  // is a serial dependency (the scan is otherwise a chain of n dependent mins).
+  float covered_from = kNever;
+  int c = n - 1;
+  for (; c >= 3; c -= 4) {
+    const float x3 = right_x[c], x2 = right_x[c - 1], x1 = right_x[c - 2], x0 = right_x[c - 3];
+    const float m2 = x3, m1 = std::min(m2, x2), m0 = std::min(m1, x1);
+    const float block_min = std::min(m0, x0);
+    hide(c, covered_from);
+    hide(c - 1, std::min(covered_from, m2));
+    hide(c - 2, std::min(covered_from, m1));
+    hide(c - 3, std::min(covered_from, m0));
+    covered_from = std::min(covered_from, block_min);
+  }
+  for (; c >= 0; --c) {
+    hide(c, covered_from);
+    covered_from = std::min(covered_from, right_x[c]);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace dve {
 namespace {
@@ -184,12 +185,22 @@ CameraImage LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& str
 
 void LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream,
                            CameraImage& out) const {
+  Draw(rendered_bgr, stream, &out.raw_dn, out.bgr);
+}
+
+void LowLightCamera::ApplyShown(const cv::Mat& rendered_bgr, RandomStream& stream,
+                                cv::Mat& bgr) const {
+  Draw(rendered_bgr, stream, nullptr, bgr);
+}
+
+void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv::Mat* raw_dn,
+                          cv::Mat& bgr) const {
   if (rendered_bgr.type() != CV_8UC3) {
     throw std::invalid_argument("LowLightCamera::Apply: the render must be CV_8UC3 (BGR), got type " +
                                 std::to_string(rendered_bgr.type()));
   }
-  out.raw_dn.create(rendered_bgr.size(), CV_16UC3);
-  out.bgr.create(rendered_bgr.size(), CV_8UC3);
+  if (raw_dn != nullptr) raw_dn->create(rendered_bgr.size(), CV_16UC3);
+  bgr.create(rendered_bgr.size(), CV_8UC3);
   const int values_per_row = rendered_bgr.cols * 3;
   // A local copy of the stream can live in registers: the byte stores below could otherwise
   // alias its state and force it through memory on every draw.
@@ -209,24 +220,36 @@ void LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream,
     const std::uint32_t alias = entry & 0xFFFu;
     return static_cast<std::uint16_t>(level.first_dn + ((i & keep_mask) | (alias & ~keep_mask)));
   };
-  for (int row = 0; row < rendered_bgr.rows; ++row) {
-    const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);
-    std::uint16_t* raw = out.raw_dn.ptr<std::uint16_t>(row);
-    std::uint8_t* shown = out.bgr.ptr<std::uint8_t>(row);
-    int i = 0;
-    for (; i + 1 < values_per_row; i += 2) {
-      const std::uint64_t bits = local.NextU64();
-      const std::uint16_t a = draw(in[i], static_cast<std::uint32_t>(bits));
-      const std::uint16_t b = draw(in[i + 1], static_cast<std::uint32_t>(bits >> 32));
-      raw[i] = a;
-      raw[i + 1] = b;
-      shown[i] = output_lut[a];
-      shown[i + 1] = output_lut[b];
+  // The row loop with and without the raw image: a branch per value would cost more than the
+  // store it saves.
+  const auto rows = [&](auto keep_raw) {
+    for (int row = 0; row < rendered_bgr.rows; ++row) {
+      const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);
+      [[maybe_unused]] std::uint16_t* raw = keep_raw ? raw_dn->ptr<std::uint16_t>(row) : nullptr;
+      std::uint8_t* shown = bgr.ptr<std::uint8_t>(row);
+      int i = 0;
+      for (; i + 1 < values_per_row; i += 2) {
+        const std::uint64_t bits = local.NextU64();
+        const std::uint16_t a = draw(in[i], static_cast<std::uint32_t>(bits));
+        const std::uint16_t b = draw(in[i + 1], static_cast<std::uint32_t>(bits >> 32));
+        if constexpr (decltype(keep_raw)::value) {
+          raw[i] = a;
+          raw[i + 1] = b;
+        }
+        shown[i] = output_lut[a];
+        shown[i + 1] = output_lut[b];
+      }
+      if (i < values_per_row) {
+        const std::uint16_t a = draw(in[i], static_cast<std::uint32_t>(local.NextU64()));
+        if constexpr (decltype(keep_raw)::value) raw[i] = a;
+        shown[i] = output_lut[a];
+      }
     }
-    if (i < values_per_row) {
-      raw[i] = draw(in[i], static_cast<std::uint32_t>(local.NextU64()));
-      shown[i] = output_lut[raw[i]];
-    }
+  };
+  if (raw_dn != nullptr) {
+    rows(std::true_type{});
+  } else {
+    rows(std::false_type{});
   }
   stream = local;
 }

@@ -61,6 +61,9 @@ class LowLightCamera {
   /// The same, writing into `out`, whose buffers are reused when they already have the right
   /// size and type: a loop that keeps them saves an allocation per frame.
   void Apply(const cv::Mat& rendered_bgr, RandomStream& stream, CameraImage& out) const;
+  /// The 8-bit image alone (CameraImage::bgr), which is all the loop needs: the same draws in
+  /// the same order, so it is identical to Apply's `bgr`, without writing the 16-bit raw image.
+  void ApplyShown(const cv::Mat& rendered_bgr, RandomStream& stream, cv::Mat& bgr) const;
 
   /// Probability of raw output `dn` for render value `code` (what the tables hold), for tests.
   double OutputProbability(int code, int dn) const;
@@ -78,6 +81,9 @@ class LowLightCamera {
   /// keep, else first_dn + alias. Packed as keep (a fraction of 2^20) << 12 | alias: the
   /// support of a 12-bit ADC has at most 4096 values.
   using AliasEntry = std::uint32_t;
+  /// Apply's draws into `bgr` and, when `raw_dn` is not null, the raw image.
+  void Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv::Mat* raw_dn,
+            cv::Mat& bgr) const;
 
   CameraNoiseConfig config_;
   double light_level_ = 1.0;

@@ -80,7 +80,7 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
     std::vector<double> exposure_ms, camera_ms, depth_ms, total_ms, baseline_ms, wall_ms;
     cv::Mat noise(truth.size(), CV_32FC1);
     // Output buffers kept across frames, as a loop keeps them.
-    CameraImage image;
+    cv::Mat shown;
     cv::Mat exposed, measured;
     using Clock = std::chrono::steady_clock;
     for (int i = 0; i < *frames; ++i) {
@@ -93,7 +93,7 @@ void AddBenchSensorsCommand(CLI::App& app, int& exit_code) {
       t0 = ThreadCpuMs();
       IntegrateExposure(render, truth, k, flying, shutter, exposed);
       const double t1 = ThreadCpuMs();
-      camera.Apply(exposed, camera_stream, image);
+      camera.ApplyShown(exposed, camera_stream, shown);
       const double t2 = ThreadCpuMs();
       depth.Apply(truth, k, depth_stream, measured, nullptr);
       const double t3 = ThreadCpuMs();

@@ -44,13 +44,13 @@ int RunDarkNoise(const std::string& scenario_path, int frames, const std::string
   double sum = 0.0, sum_sq = 0.0, frame_sum = 0.0, frame_sum_sq = 0.0;
   double frame_min = 1e9, frame_max = -1e9;
   double pixels = 0.0;
-  CameraImage image;
+  cv::Mat shown;
   cv::Mat grey;
   for (int i = 0; i < frames; ++i) {
     scene.HoverUntil(i * scenario.rates.camera_period_ns());
     const RgbdFrame frame = scene.camera->Render();
-    camera.Apply(frame.color, stream, image);
-    cv::cvtColor(image.bgr, grey, cv::COLOR_BGR2GRAY);
+    camera.ApplyShown(frame.color, stream, shown);
+    cv::cvtColor(shown, grey, cv::COLOR_BGR2GRAY);
     cv::Scalar mean, stddev;
     cv::meanStdDev(grey, mean, stddev);
     const double n = static_cast<double>(grey.total());

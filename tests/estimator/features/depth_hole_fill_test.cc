@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <vector>
+
 namespace dve {
 namespace {
 
@@ -40,6 +44,40 @@ TEST(DepthHoleFillTest, LeavesHolesWithTooFewValidNeighbours) {
   EXPECT_FLOAT_EQ(filled.at<float>(3, 3), 0.0f);  // no valid neighbour at all
   // The one-pixel border is never filled (it lacks a full neighbourhood).
   EXPECT_FLOAT_EQ(filled.at<float>(0, 0), 0.0f);
+}
+
+TEST(DepthHoleFillTest, EveryFilledHoleIsTheUpperMedianOfItsValidNeighbours) {
+  // Random depths with many holes and repeated values (every count of valid neighbours, ties),
+  // against a plain sort.
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> level(0, 9);  // 0: a hole (4 in 10), else 1-9 (x 0.5 m)
+  cv::Mat depth(40, 50, CV_32FC1);
+  for (int v = 0; v < depth.rows; ++v) {
+    for (int u = 0; u < depth.cols; ++u) {
+      const int l = level(rng);
+      depth.at<float>(v, u) = l < 4 ? 0.0f : 0.5f * static_cast<float>(l);
+    }
+  }
+  cv::Mat filled;
+  FillDepthHoles(depth, 1, filled);
+  int checked = 0;
+  for (int v = 1; v + 1 < depth.rows; ++v) {
+    for (int u = 1; u + 1 < depth.cols; ++u) {
+      if (depth.at<float>(v, u) > 0.0f) continue;
+      std::vector<float> valid;
+      for (int dv = -1; dv <= 1; ++dv) {
+        for (int du = -1; du <= 1; ++du) {
+          const float z = depth.at<float>(v + dv, u + du);
+          if ((du != 0 || dv != 0) && z > 0.0f) valid.push_back(z);
+        }
+      }
+      std::sort(valid.begin(), valid.end());
+      const float expected = valid.empty() ? 0.0f : valid[valid.size() / 2];
+      ASSERT_EQ(filled.at<float>(v, u), expected) << "at (" << u << ", " << v << ")";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 500);
 }
 
 }  // namespace

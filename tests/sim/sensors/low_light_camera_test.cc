@@ -302,10 +302,28 @@ TEST(LowLightCameraTest, SameSeedIsByteIdenticalAndAnotherStreamDiffers) {
   EXPECT_FALSE(SameBytes(ia.raw_dn, ic.raw_dn));
 }
 
+TEST(LowLightCameraTest, TheShownImageAloneIsApplysShownImage) {
+  // An odd number of values per row (3 x 65), so that the last draw of each row is single.
+  cv::Mat render(47, 65, CV_8UC3);
+  RandomStream pattern(2, "pattern");
+  for (auto it = render.begin<cv::Vec3b>(); it != render.end<cv::Vec3b>(); ++it) {
+    for (int ch = 0; ch < 3; ++ch) (*it)[ch] = static_cast<std::uint8_t>(pattern.NextU64() & 0xFF);
+  }
+  const LowLightCamera camera(CameraNoiseConfig{}, 0.3);
+  RandomStream a(9, "camera"), b(9, "camera");
+  const CameraImage full = camera.Apply(render, a);
+  cv::Mat shown;
+  camera.ApplyShown(render, b, shown);
+  EXPECT_TRUE(SameBytes(full.bgr, shown));
+  EXPECT_EQ(a.NextU64(), b.NextU64());  // the stream is left at the same place
+}
+
 TEST(LowLightCameraTest, RejectsAnImageThatIsNotBgr8) {
   const LowLightCamera camera(CameraNoiseConfig{});
   RandomStream stream(1, "camera");
   EXPECT_THROW(camera.Apply(cv::Mat(4, 4, CV_32FC1), stream), std::invalid_argument);
+  cv::Mat shown;
+  EXPECT_THROW(camera.ApplyShown(cv::Mat(4, 4, CV_32FC1), stream, shown), std::invalid_argument);
 }
 
 TEST(LowLightCameraTest, RejectsAnInvalidConfig) {
