@@ -75,18 +75,22 @@ inline bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,
   const double xu = ray_x_[u], yv = ray_y_[v];
   const double xl = ray_x_[u - k], xr = ray_x_[u + k];
   const double yu = ray_y_[v - k], yd = ray_y_[v + k];
-  // Locals until the end: writing `normal` through the reference and reading it back stalls
-  // store forwarding.
-  const Eigen::Vector3d p(xu * z, yv * z, z);
-  const Eigen::Vector3d along_u(xr * zr - xl * zl, yv * (zr - zl), zr - zl);
-  const Eigen::Vector3d along_v(xu * (zd - zu), yd * zd - yu * zu, zd - zu);
-  Eigen::Vector3d n = along_u.cross(along_v);
-  const double norm_sq = n.squaredNorm();
+  // Scalars until the end: Eigen's temporaries go through the stack as two halves that are
+  // read back as one, which stalls store forwarding on every sample.
+  const double px = xu * z, py = yv * z, pz = z;
+  const double au_x = xr * zr - xl * zl, au_y = yv * (zr - zl), au_z = zr - zl;
+  const double av_x = xu * (zd - zu), av_y = yd * zd - yu * zu, av_z = zd - zu;
+  // n = along_u x along_v
+  double nx = au_y * av_z - au_z * av_y;
+  double ny = au_z * av_x - au_x * av_z;
+  double nz = au_x * av_y - au_y * av_x;
+  const double norm_sq = nx * nx + ny * ny + nz * nz;
   if (!(norm_sq > 0.0)) return false;
-  n /= std::sqrt(norm_sq);
-  if (n.dot(p) > 0.0) n = -n;  // toward the camera
-  point = p;
-  normal = n;
+  const double norm = std::sqrt(norm_sq);
+  nx /= norm, ny /= norm, nz /= norm;
+  if (nx * px + ny * py + nz * pz > 0.0) nx = -nx, ny = -ny, nz = -nz;  // toward the camera
+  point = Eigen::Vector3d(px, py, pz);
+  normal = Eigen::Vector3d(nx, ny, nz);
   return true;
 }
 
