@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "estimator/core/imu_flicker.h"
+
 namespace dve {
 namespace {
 
@@ -26,8 +28,7 @@ void ImuConfig::Validate() const {
   RequireAtLeast("accel_bias_instability", accel_bias_instability, 0.0);
   const auto require_above_floor = [](const std::string& key, double instability, double n,
                                       double k) {
-    // The white noise and random walk alone reach this minimum (BiasInstability).
-    const double floor = std::sqrt(2.0 * n * k / std::sqrt(3.0));
+    const double floor = AllanFloorWithoutFlicker(n, k);
     if (instability > 0.0 && !(instability > floor)) {
       throw ConfigError(key, "must exceed the Allan minimum that the noise density and bias "
                              "random walk already give, " + FormatValue(floor) + ", got " +
