@@ -20,8 +20,19 @@ TrackAuditStats TrackAudit::Update(const TrackedFeatureList& tracked,
       const int u = static_cast<int>(std::lround(estimated->x()));
       const int v = static_cast<int>(std::lround(estimated->y()));
       if (u < 0 || v < 0 || u >= true_depth_m.cols || v >= true_depth_m.rows) continue;
-      const double z = true_depth_m.at<float>(v, u);
-      if (!(z > 0.0)) continue;
+      // The nearest surface of the 3x3 neighbourhood: a feature on an occluding edge is the
+      // edge of the nearer surface (the front end takes its depth from there), while the
+      // centre pixel may show the background behind it.
+      double z = INFINITY;
+      for (int dv = -1; dv <= 1; ++dv) {
+        for (int du = -1; du <= 1; ++du) {
+          const int uu = u + du, vv = v + dv;
+          if (uu < 0 || vv < 0 || uu >= true_depth_m.cols || vv >= true_depth_m.rows) continue;
+          const double zz = true_depth_m.at<float>(vv, uu);
+          if (zz > 0.0) z = std::min(z, zz);
+        }
+      }
+      if (!std::isfinite(z)) continue;
       const Eigen::Vector3d p_C((u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z);
       kept.emplace(feature.id, X_WC * p_C);
       continue;

@@ -41,6 +41,24 @@ TEST(TrackAuditTest, MeasuresTracksAgainstTheirTrueLandmarks) {
   EXPECT_EQ(audit.Update({FeatureAt(9, {100, 100})}, k, wall, moved).audited, 0);
 }
 
+TEST(TrackAuditTest, TiesAFeatureOnAnOccludingEdgeToTheNearerSurface) {
+  // A box 1 m away left of column 300, a wall 3 m away from it on: a feature detected at
+  // column 300 sits on the box's edge, though its own pixel shows the wall behind.
+  const CameraIntrinsics k;
+  cv::Mat depth(k.height_px, k.width_px, CV_32FC1, cv::Scalar(3.0f));
+  depth.colRange(0, 300).setTo(1.0f);
+  TrackAudit audit(3.0);
+  audit.Update({FeatureAt(4, {300, 240})}, k, depth, Eigen::Isometry3d::Identity());
+  // The camera moves 0.1 m along x: the box edge shifts by -fx * 0.1 / 1 = -61.5 px (the wall
+  // by -20.5 px). A feature that follows the edge is on its landmark.
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.translation() = Eigen::Vector3d(0.1, 0.0, 0.0);
+  const TrackAuditStats stats = audit.Update({FeatureAt(4, {300 - 61.5, 240})}, k, depth, moved);
+  EXPECT_EQ(stats.audited, 1);
+  EXPECT_EQ(stats.off, 0);
+  EXPECT_NEAR(stats.max_px, 0.0, 1e-6);
+}
+
 TEST(TrackAuditTest, SkipsPixelsWithoutTrueDepth) {
   const CameraIntrinsics k;
   const cv::Mat nothing = cv::Mat::zeros(k.height_px, k.width_px, CV_32FC1);
