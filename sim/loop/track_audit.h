@@ -23,8 +23,9 @@ struct TrackAuditStats {
 /// A ground-truth check of feature tracks that only a simulator can make. When a feature id
 /// first appears it is tied to the world point that the noise-free rendered depth shows at its
 /// pixel, on the nearest surface of its 3x3 neighbourhood: a feature on an occluding edge
-/// belongs to the nearer surface, while its own pixel may show the background behind it. From then on, the pixel of its estimated bearing is compared with that point's
-/// projection through the true camera pose. A track that has slid along an edge or jumped to
+/// belongs to the nearer surface, while its own pixel may show the background behind it. From
+/// then on, the pixel of its estimated bearing is compared with that point's projection
+/// through the true camera pose. A track that has slid along an edge or jumped to
 /// another point shows up as "off", whether or not the filter's gate noticed.
 class TrackAudit {
  public:
