@@ -205,7 +205,10 @@ struct FilterInitConfig {
   double max_accel_std = 0.2;         ///< ... and the specific-force std is below [m/s^2]
   double position_sigma = 1e-3;       ///< initial sigma of p_WI [m]
   double yaw_sigma = 1e-3;            ///< initial sigma of yaw [rad]
-  double roll_pitch_sigma = 0.02;     ///< initial sigma of roll and pitch [rad]
+  /// Initial sigma of roll and pitch [rad]. A scenario fills it from its accelerometer (the
+  /// starting bias sigma over g: the tilt a static window leaves, assumed_sensors.h); this
+  /// default is for an IMU nothing is known of.
+  double roll_pitch_sigma = 0.02;
   double velocity_sigma = 0.05;       ///< initial sigma of v [m/s]
   /// Initial sigmas of the biases. A scenario fills them from its IMU (turn-on bias, in-run
   /// stability and what the static window leaves of the white noise, sim/scenario/

@@ -65,6 +65,14 @@ std::vector<Binding> Bindings(Scenario& s) {
        &init.accel_bias_sigma,
        StartingBiasSigma(imu.accel_turn_on_bias_sigma, imu.accel_bias_instability,
                          imu.accel_noise_density, init.static_duration_s)},
+      // A static window levels the IMU by its mean specific force, whose horizontal error is
+      // the accelerometer's bias and averaged noise: that over g is the tilt it leaves [rad].
+      {{"estimator.filter.init.roll_pitch_sigma",
+        "sensors.imu.accel_turn_on_bias_sigma, accel_bias_instability, accel_noise_density"},
+       &init.roll_pitch_sigma,
+       StartingBiasSigma(imu.accel_turn_on_bias_sigma, imu.accel_bias_instability,
+                         imu.accel_noise_density, init.static_duration_s) /
+           s.estimator.filter.gravity},
       {{"estimator.filter.shutter.row_readout_s", "sensors.camera_timing.row_readout_s"},
        &shutter.row_readout_s, timing.row_readout_s},
       // The smear exists only with motion_blur; without it the exposure leaves no trace.

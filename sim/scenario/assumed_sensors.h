@@ -9,9 +9,9 @@
 /// The estimator's assumed sensor model, filled from the sensors the scenario simulates.
 ///
 /// The estimator needs the D435's stereo constants (its depth score and its depth noise), the
-/// IMU's noise densities and how far its biases may start from zero, and the camera's shutter.
-/// They are the simulated sensors' own values unless a scenario sets an estimator key on
-/// purpose: then the estimator believes another sensor than the one it gets
+/// IMU's noise densities, how far its biases and its tilt may start from zero, and the camera's
+/// shutter. They are the simulated sensors' own values unless a scenario sets an estimator key
+/// on purpose: then the estimator believes another sensor than the one it gets
 /// (mis-specification, one key a study can sweep). The resolved scenario holds both,
 /// sensors.* (true) and estimator.* (assumed).
 namespace dve {

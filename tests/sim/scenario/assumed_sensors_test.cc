@@ -49,7 +49,7 @@ TEST(AssumedSensorsTest, EveryAssumedKeyFollowsItsSensorKey) {
   EXPECT_EQ(d.stereo_focal_px, 424.2);
   EXPECT_EQ(d.stereo_baseline_m, 0.055);
   EXPECT_EQ(d.stereo_subpixel_px, 0.1);
-  EXPECT_EQ(AssumedSensorKeys().size(), 14u);
+  EXPECT_EQ(AssumedSensorKeys().size(), 15u);
 }
 
 TEST(AssumedSensorsTest, TheFilterStartsWithTheBiasUncertaintyTheImuSpecGives) {
@@ -59,6 +59,8 @@ TEST(AssumedSensorsTest, TheFilterStartsWithTheBiasUncertaintyTheImuSpecGives) {
   const FilterInitConfig& init = vn100.estimator.filter.init;
   EXPECT_NEAR(init.gyro_bias_sigma, std::hypot(4.8481368e-5, 6.11e-5), 1e-12);
   EXPECT_NEAR(init.accel_bias_sigma, std::hypot(3.92266e-4, 1.37e-3), 1e-12);
+  // The tilt that levelling by the mean specific force leaves: that bias over g.
+  EXPECT_NEAR(init.roll_pitch_sigma, std::hypot(3.92266e-4, 1.37e-3) / 9.81, 1e-12);
   // A turn-on bias and a longer static window.
   const Scenario turn_on = LoadScenarioYaml(
       "name: turn_on\n"
@@ -70,6 +72,8 @@ TEST(AssumedSensorsTest, TheFilterStartsWithTheBiasUncertaintyTheImuSpecGives) {
               std::hypot(0.01, 6.11e-5 / 2.0), 1e-12);
   EXPECT_NEAR(turn_on.estimator.filter.init.accel_bias_sigma,
               std::hypot(0.05, 1.37e-3 / 2.0), 1e-12);
+  EXPECT_NEAR(turn_on.estimator.filter.init.roll_pitch_sigma,
+              std::hypot(0.05, 1.37e-3 / 2.0) / 9.81, 1e-12);
 }
 
 TEST(AssumedSensorsTest, TheFilterAssumesTheCamerasShutter) {
