@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <vector>
 
 namespace dve::testing {
 
@@ -36,7 +35,6 @@ struct CellOutcomes {
   int runs = 0;
   int passed = 0;           ///< outcome pass: every criterion met
   int reached_the_end = 0;  ///< outcome pass or criteria_missed
-  std::vector<double> stopped_at_s;  ///< end_t_s of each lost or diverged run [s]
 };
 
 inline CellOutcomes ReadCellOutcomes(const std::filesystem::path& cell_dir) {
@@ -48,7 +46,6 @@ inline CellOutcomes ReadCellOutcomes(const std::filesystem::path& cell_dir) {
     const std::string outcome = result["outcome"];
     cell.passed += outcome == "pass";
     if (outcome == "pass" || outcome == "criteria_missed") ++cell.reached_the_end;
-    if (outcome == "diverged" || outcome == "lost") cell.stopped_at_s.push_back(result["end_t_s"]);
   }
   return cell;
 }

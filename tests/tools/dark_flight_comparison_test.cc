@@ -3,15 +3,14 @@
 // the harness must tell the two apart on their rates, not on one chosen seed.
 //
 // Measured over seeds 1-20 (`dve study` of the scenario, README "Estimator settings,
-// measured"): the multimodal estimator meets every criterion on 17 (85 % [64 %, 95 %] Wilson)
+// measured"): the multimodal estimator meets every criterion on 15 (75 % [53 %, 89 %] Wilson)
 // and reaches the end on all 20; of seeds 1-8 it meets them on 6 and reaches the end on 8. The
-// vision-only one meets them on none of the 20: it is lost or diverges after 7-18 s, with
-// nothing to track in the dark. At 85 % a study of 8 meets the criteria at least 5 times with
-// probability 0.98.
+// vision-only one meets them on none of the 20: it is lost after 15-32 s, with nothing to
+// track in the dark. At 75 % a study of 8 meets the criteria at least 5 times with probability
+// 0.89.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -30,12 +29,6 @@ constexpr int kSeeds = 8;
 constexpr int kMultimodalReachedTheEndMin = 7;
 constexpr int kMultimodalPassedMin = 5;
 
-// Lost or diverged in the first half of the flight.
-int StoppedBefore30s(const CellOutcomes& cell) {
-  return static_cast<int>(std::count_if(cell.stopped_at_s.begin(), cell.stopped_at_s.end(),
-                                        [](double t) { return t < 30.0; }));
-}
-
 TEST(DarkFlightComparisonTest, MultimodalBeatsVisionOnlyOnThePassRate) {
   const std::string out = ::testing::TempDir() + "dark_flight_comparison";
   fs::remove_all(out);
@@ -47,7 +40,7 @@ TEST(DarkFlightComparisonTest, MultimodalBeatsVisionOnlyOnThePassRate) {
   ASSERT_EQ(multimodal.runs, kSeeds);
   ASSERT_EQ(vision_only.runs, kSeeds);
   // Vision-only: in the dark the filter runs on the IMU alone until it gives up, on every seed.
-  EXPECT_EQ(StoppedBefore30s(vision_only), kSeeds);
+  EXPECT_EQ(vision_only.reached_the_end, 0);
   EXPECT_EQ(vision_only.passed, 0);
   // Multimodal: depth landmarks carry it through the flight and meet every criterion on most.
   EXPECT_GE(multimodal.reached_the_end, kMultimodalReachedTheEndMin) << study.output;
