@@ -145,8 +145,11 @@ struct FilterDepthConfig {
   bool init_includes_extra_sigma = false;
   /// At an occluding edge (Feature::depth_edge_step_m > 0, with features.depth.keypoint_depth
   /// "foreground") this fraction of the edge step is added to the depth sigma of the
-  /// initialisation and of the depth update [1]: the keypoint may belong to either surface.
-  double edge_sigma_fraction = 0.25;
+  /// initialisation and of the depth update [1], for a keypoint that may belong to either
+  /// surface. 0: the foreground cluster's depth is trusted as the D435's; 0, 0.1 and 0.25
+  /// measured (README "Estimator settings, measured"): a widened sigma lets an edge feature's
+  /// depth lag the truth, and the vehicle's position with it.
+  double edge_sigma_fraction = 0.0;
 
   template <class Archive>
   void Serialize(Archive& a) {

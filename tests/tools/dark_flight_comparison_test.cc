@@ -3,11 +3,11 @@
 // the harness must tell the two apart on their rates, not on one chosen seed.
 //
 // Measured over seeds 1-20 (`dve study` of the scenario, README "Estimator settings,
-// measured"): the multimodal estimator meets every criterion on 15 (75 % [53 %, 89 %] Wilson)
-// and reaches the end on all 20; of seeds 1-8 it meets them on 6 and reaches the end on 8. The
+// measured"): the multimodal estimator meets every criterion on 18 (90 % [70 %, 97 %] Wilson)
+// and reaches the end on all 20; of seeds 1-8 it meets them on 8 and reaches the end on 8. The
 // vision-only one meets them on none of the 20: it is lost after 15-32 s, with nothing to
-// track in the dark. At 75 % a study of 8 meets the criteria at least 5 times with probability
-// 0.89.
+// track in the dark. At 90 % a study of 8 meets the criteria at least 5 times with probability
+// 0.99.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

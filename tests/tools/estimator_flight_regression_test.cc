@@ -50,9 +50,9 @@ TEST(EstimatorFlightRegressionTest, TheEstimatorScenariosPassAtTheirMeasuredRate
   ASSERT_EQ(lowlight.runs, 4);
   ASSERT_EQ(handheld.runs, 4);
   // Measured over seeds 1-20 (README "Estimator settings, measured"): the default scenario
-  // meets its criteria on 16 (80 % [58 %, 92 %] Wilson), the dark room on 19 (95 % [76 %,
-  // 99 %]); seeds 1-4 on all four, both. The bounds hold for a change that keeps the rates with
-  // probability 0.97 (at least two of four at 80 %) and 0.99 (three of four at 95 %).
+  // meets its criteria on 20 (100 % [84 %, 100 %] Wilson), the dark room on 18 (90 % [70 %,
+  // 97 %]); seeds 1-4 on all four, both. The bounds hold for a change that keeps the rates with
+  // probability 0.99 (at least two of four even at 84 %) and 0.95 (three of four at 90 %).
   EXPECT_GE(lowlight.passed, 2) << study.output;
   EXPECT_GE(handheld.passed, 3) << study.output;
 }

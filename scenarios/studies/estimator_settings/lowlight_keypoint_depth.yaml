@@ -4,6 +4,8 @@
 name: lowlight_keypoint_depth
 scenarios: [scenarios/rectangle_flight_lowlight.yaml]
 seeds: {from: 1, to: 20}
+set:
+  estimator.filter.depth.edge_sigma_fraction: 0.25  # the default then; 0 now
 sweep:
   estimator.features.depth.keypoint_depth: [foreground]
 run_timeout_s: 1800
