@@ -34,6 +34,9 @@ std::vector<Binding> Bindings(Scenario& s) {
   FilterShutterConfig& shutter = s.estimator.filter.shutter;
   const CameraTimingConfig& timing = s.sensors.camera_timing;
   FilterInitConfig& init = s.estimator.filter.init;
+  const double accel_start_sigma =
+      StartingBiasSigma(imu.accel_turn_on_bias_sigma, imu.accel_bias_instability,
+                        imu.accel_noise_density, init.static_duration_s);
   return {
       {{"estimator.features.depth.stereo_focal_px", "sensors.depth.stereo_focal_px"},
        &score.stereo_focal_px, d.stereo_focal_px},
@@ -62,17 +65,12 @@ std::vector<Binding> Bindings(Scenario& s) {
                          imu.gyro_noise_density, init.static_duration_s)},
       {{"estimator.filter.init.accel_bias_sigma",
         "sensors.imu.accel_turn_on_bias_sigma, accel_bias_instability, accel_noise_density"},
-       &init.accel_bias_sigma,
-       StartingBiasSigma(imu.accel_turn_on_bias_sigma, imu.accel_bias_instability,
-                         imu.accel_noise_density, init.static_duration_s)},
+       &init.accel_bias_sigma, accel_start_sigma},
       // A static window levels the IMU by its mean specific force, whose horizontal error is
       // the accelerometer's bias and averaged noise: that over g is the tilt it leaves [rad].
       {{"estimator.filter.init.roll_pitch_sigma",
         "sensors.imu.accel_turn_on_bias_sigma, accel_bias_instability, accel_noise_density"},
-       &init.roll_pitch_sigma,
-       StartingBiasSigma(imu.accel_turn_on_bias_sigma, imu.accel_bias_instability,
-                         imu.accel_noise_density, init.static_duration_s) /
-           s.estimator.filter.gravity},
+       &init.roll_pitch_sigma, accel_start_sigma / s.estimator.filter.gravity},
       {{"estimator.filter.shutter.row_readout_s", "sensors.camera_timing.row_readout_s"},
        &shutter.row_readout_s, timing.row_readout_s},
       // The smear exists only with motion_blur; without it the exposure leaves no trace.
