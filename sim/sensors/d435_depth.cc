@@ -10,6 +10,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "estimator/core/vector_clones.h"
 #include "sim/sensors/ziggurat_normal.h"
 
 namespace dve {
@@ -44,7 +45,7 @@ struct Measurement {
   /// The whole row in single precision (four pixels per SSE instruction, and float division is
   /// much cheaper than double); branch-free, so the compiler vectorises it. Float keeps the
   /// disparity to 1e-6 px and the depth to 1 um, far below the 1/32 px and 1 mm steps.
-  void Row(const float* z, const float* unit_noise, const float* static_offset, int n,
+  DVE_VECTOR_CLONES void Row(const float* z, const float* unit_noise, const float* static_offset, int n,
            float* out) const {
     constexpr float kMagic = 0x1.8p23f;  // as RoundNearest, for |x| < 2^22
     const auto round = [](float x) { return (x + kMagic) - kMagic; };
@@ -78,23 +79,30 @@ cv::Mat UnitVarianceKernel(double sigma_px) {
   return kernel;
 }
 
-/// Fills `count` floats with independent zero-mean, unit-variance uniforms, four from each
-/// 64-bit output (16 bits each).
-void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
+/// Maps 16-bit words to zero-mean, unit-variance uniforms (branch-free, so that it vectorises).
+DVE_VECTOR_CLONES void WordsToUnitUniforms(const std::uint16_t* words, std::size_t count,
+                                           float* out) {
   constexpr float kHalfWidth = 1.7320508075688772f;  // sqrt(3): variance 1
   constexpr float kScale = 2.0f * kHalfWidth / 65536.0f;
-  std::size_t i = 0;
-  for (; i + 4 <= count; i += 4) {
-    const std::uint64_t bits = stream.NextU64();
-    for (int k = 0; k < 4; ++k) {
-      out[i + k] = (static_cast<float>((bits >> (16 * k)) & 0xFFFF) + 0.5f) * kScale - kHalfWidth;
-    }
+  for (std::size_t i = 0; i < count; ++i) {
+    out[i] = (static_cast<float>(words[i]) + 0.5f) * kScale - kHalfWidth;
   }
-  if (i < count) {
-    const std::uint64_t bits = stream.NextU64();
-    for (int k = 0; i < count; ++i, ++k) {
-      out[i] = (static_cast<float>((bits >> (16 * k)) & 0xFFFF) + 0.5f) * kScale - kHalfWidth;
-    }
+}
+
+/// Fills `count` floats with independent zero-mean, unit-variance uniforms, four from each
+/// 64-bit output (16 bits each, the low ones first). The engine's outputs are collected a
+/// block at a time and converted together.
+void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+                "a draw's 16-bit words are read from memory, low word first");
+  constexpr std::size_t kBlockWords = 1024;
+  std::uint64_t bits[kBlockWords / 4];
+  std::uint16_t words[kBlockWords];
+  for (std::size_t done = 0; done < count; done += kBlockWords) {
+    const std::size_t n = std::min(kBlockWords, count - done);
+    for (std::size_t i = 0; i < (n + 3) / 4; ++i) bits[i] = stream.NextU64();
+    std::memcpy(words, bits, n * sizeof words[0]);
+    WordsToUnitUniforms(words, n, out + done);
   }
 }
 
@@ -203,7 +211,7 @@ inline NormalAndRay<T> SurfaceNormalAndRay(const float* z_up, const float* z_row
 /// float, four pixels an instruction: its 1e-7 relative error moves the start angle by less
 /// than 1e-5 deg. Pixels with a neighbour that has no return get a meaningless value; the
 /// caller checks them.
-void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const float* xs,
+DVE_VECTOR_CLONES void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const float* xs,
                 float yu, float yc, float yd, float cos_start_sq, int n, float* out) {
   for (int c = 1; c + 1 < n; ++c) {
     const NormalAndRay<float> nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
@@ -241,7 +249,7 @@ struct Validity {
 /// vectorises; artefact[c] = 1 marks the pixels with a return that are on a discontinuity or
 /// beyond the grazing start angle, which the caller then redoes one by one. Most pixels have
 /// no artefact, so this pass is the whole cost for them.
-void ValidRow(const Validity& v, const float* view_a, const float* z, const float* measured,
+DVE_VECTOR_CLONES void ValidRow(const Validity& v, const float* view_a, const float* z, const float* measured,
               const float* near, const float* far, const float* grazing, int n, float* out,
               std::uint8_t* fate, std::uint8_t* artefact) {
   // Written with all-ones/all-zeros integer masks instead of conditions: GCC vectorises
@@ -293,7 +301,7 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
 /// 75 deg from its ray, where grazing holes take most of it.
 /// Sets fate and output of the hidden pixels with a return. The left imager's own occlusion (the registration hole) lies inside this shadow:
 /// its shift c is smaller than c - B in magnitude, in the same direction.
-void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
+DVE_VECTOR_CLONES void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
                   float* right_x, float* out, std::uint8_t* fate) {
   for (int c = 0; c < n; ++c) {
     // No return: +infinity, so that it never covers anything. The division is done for every
