@@ -42,10 +42,11 @@ struct Measurement {
     return RoundNearest(fb_reported / disparity * inv_unit) * unit;
   }
 
-  /// The whole row in single precision (four pixels per SSE instruction, and float division is
-  /// much cheaper than double); branch-free, so the compiler vectorises it. Float keeps the
+  /// The whole row in single precision (four or eight pixels an instruction, and float division
+  /// is much cheaper than double); branch-free, so the compiler vectorises it. Float keeps the
   /// disparity to 1e-6 px and the depth to 1 um, far below the 1/32 px and 1 mm steps.
-  DVE_VECTOR_CLONES void Row(const float* z, const float* unit_noise, const float* static_offset, int n,
+  DVE_VECTOR_CLONES
+  void Row(const float* z, const float* unit_noise, const float* static_offset, int n,
            float* out) const {
     constexpr float kMagic = 0x1.8p23f;  // as RoundNearest, for |x| < 2^22
     const auto round = [](float x) { return (x + kMagic) - kMagic; };
@@ -208,10 +209,11 @@ inline NormalAndRay<T> SurfaceNormalAndRay(const float* z_up, const float* z_row
 /// Step 2's test for the inner pixels 1 .. n-2 of one row, branch-free so that it vectorises:
 /// out[c] > 0 when the angle between normal and ray exceeds the start angle, compared as
 /// squares (cos^2 start |n|^2 |ray|^2 - (n . ray)^2) so that no square root is needed. In
-/// float, four pixels an instruction: its 1e-7 relative error moves the start angle by less
-/// than 1e-5 deg. Pixels with a neighbour that has no return get a meaningless value; the
-/// caller checks them.
-DVE_VECTOR_CLONES void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const float* xs,
+/// float, four or eight pixels an instruction: its 1e-7 relative error moves the start angle
+/// by less than 1e-5 deg. Pixels with a neighbour that has no return get a meaningless value;
+/// the caller checks them.
+DVE_VECTOR_CLONES
+void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const float* xs,
                 float yu, float yc, float yd, float cos_start_sq, int n, float* out) {
   for (int c = 1; c + 1 < n; ++c) {
     const NormalAndRay<float> nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
@@ -249,7 +251,8 @@ struct Validity {
 /// vectorises; artefact[c] = 1 marks the pixels with a return that are on a discontinuity or
 /// beyond the grazing start angle, which the caller then redoes one by one. Most pixels have
 /// no artefact, so this pass is the whole cost for them.
-DVE_VECTOR_CLONES void ValidRow(const Validity& v, const float* view_a, const float* z, const float* measured,
+DVE_VECTOR_CLONES
+void ValidRow(const Validity& v, const float* view_a, const float* z, const float* measured,
               const float* near, const float* far, const float* grazing, int n, float* out,
               std::uint8_t* fate, std::uint8_t* artefact) {
   // Written with all-ones/all-zeros integer masks instead of conditions: GCC vectorises
@@ -301,7 +304,8 @@ DVE_VECTOR_CLONES void ValidRow(const Validity& v, const float* view_a, const fl
 /// 75 deg from its ray, where grazing holes take most of it.
 /// Sets fate and output of the hidden pixels with a return. The left imager's own occlusion (the registration hole) lies inside this shadow:
 /// its shift c is smaller than c - B in magnitude, in the same direction.
-DVE_VECTOR_CLONES void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
+DVE_VECTOR_CLONES
+void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
                   float* right_x, float* out, std::uint8_t* fate) {
   for (int c = 0; c < n; ++c) {
     // No return: +infinity, so that it never covers anything. The division is done for every

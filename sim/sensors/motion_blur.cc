@@ -195,7 +195,8 @@ class ImageMotion {
  private:
   /// FillRow's loop: branch-free (every division is done, unwanted results are selected
   /// away) and with pointers that alias nothing else, so that it vectorises.
-  DVE_VECTOR_CLONES int FillPaths(const float* __restrict xs, float y, const float* __restrict z_row, int r,
+  DVE_VECTOR_CLONES
+  int FillPaths(const float* __restrict xs, float y, const float* __restrict z_row, int r,
                 float lead, int cols, float* __restrict along_out, float* __restrict across_out,
                 float* __restrict d_along_out, float* __restrict d_across_out,
                 float* __restrict along_per_across_out, float* __restrict inv_d_along_out,
