@@ -37,6 +37,7 @@ void FilterFeatureConfig::Validate() const {
   RequireAtLeast("huber_sigma", huber_sigma, 0.0);
   RequireAtLeast("consensus_chi2", consensus_chi2, 0.0);
   RequireAtLeast("max_misses", max_misses, 0);
+  RequireAtLeast("max_depth_feature_age_frames", max_depth_feature_age_frames, 0);
   RequireAtLeast("min_spacing_px", min_spacing_px, 0.0);
   RequireAtLeast("image_margin_px", image_margin_px, 0.0);
   RequireAtLeast("bearing_random_walk", bearing_random_walk, 0.0);

@@ -70,6 +70,12 @@ struct FilterFeatureConfig {
   /// inflates the pixel variance by its excess, sqrt(chi2) / huber_sigma; 0 disables.
   double huber_sigma = 2.0;
   int max_misses = 3;                  ///< frames in a row without a used match before a drop
+  /// A depth feature is dropped after this many frames (0: never), and a fresh detection, with
+  /// a fresh template and depth, takes its place. Its depth-shape matches are noisy (the D435's
+  /// sigma_z is 10 cm at 5 m) and each is searched about the prediction, so an old track wanders
+  /// off its point: 3 % of feature-frames were more than 3 px off in a track's first 10 frames,
+  /// 37 % at 30-69 (README "Track audit").
+  int max_depth_feature_age_frames = 15;
   double min_spacing_px = 15.0;        ///< a new feature keeps this distance to tracked ones [px]
   double image_margin_px = 2.0;        ///< predicted pixels this close to the border are lost
   /// Guided matching tracks features the depth map selected by their depth shape instead of the
@@ -103,6 +109,7 @@ struct FilterFeatureConfig {
     a.Field("huber_sigma", huber_sigma);
     a.Field("consensus_chi2", consensus_chi2);
     a.Field("max_misses", max_misses);
+    a.Field("max_depth_feature_age_frames", max_depth_feature_age_frames);
     a.Field("min_spacing_px", min_spacing_px);
     a.Field("image_margin_px", image_margin_px);
     a.Field("bearing_random_walk", bearing_random_walk);

@@ -28,7 +28,7 @@ struct FrameReport {
   ModalityCounts used;            ///< matched and used in the update
   ModalityCounts initialised;     ///< new features added to free slots
   int tracked_before = 0;         ///< active slots when the frame arrived
-  int lost = 0;                   ///< slots dropped (misses, out of view, invalid depth)
+  int lost = 0;                   ///< slots dropped (misses, out of view, invalid depth, age)
   int tracked_after = 0;          ///< active slots after feature management
   int depth_initialised = 0;      ///< of the new features, how many got rho from depth
   int depth_used = 0;             ///< tracked features updated with their measured depth

@@ -175,7 +175,10 @@ FrameReport RobocentricEkf::Update(TimeNs t, const FeatureList& detections,
   for (int i = 0; i < state_.max_features(); ++i) {
     FeatureSlot& slot = state_.slots[i];
     if (!slot.active) continue;
-    if (slot.misses > fc.max_misses || !(slot.x[2] > 0.0)) {
+    const bool expired = fc.max_depth_feature_age_frames > 0 &&
+                         slot.modality == FeatureModality::kDepth &&
+                         slot.age_frames >= fc.max_depth_feature_age_frames;
+    if (slot.misses > fc.max_misses || !(slot.x[2] > 0.0) || expired) {
       DropSlot(i);
       ++report.lost;
     }

@@ -289,6 +289,40 @@ TEST(EstimatorTest, DropsAFeatureAfterRepeatedMisses) {
   EXPECT_EQ(estimator.filter().state().covariance.bottomRows(75).cwiseAbs().maxCoeff(), 0.0);
 }
 
+// Whether the estimator still tracks the feature with this id.
+bool Tracks(const Estimator& estimator, std::int64_t id) {
+  for (const filter::FeatureSlot& slot : estimator.filter().state().slots) {
+    if (slot.active && slot.id == id) return true;
+  }
+  return false;
+}
+
+TEST(EstimatorTest, RetiresDepthFeaturesAtTheirAgeLimit) {
+  const CameraIntrinsics k;
+  for (const FeatureModality modality : {FeatureModality::kVisual, FeatureModality::kDepth}) {
+    FilterConfig config;
+    config.features.max_depth_feature_age_frames = 5;
+    Estimator estimator(config);
+    StateEstimate start;
+    start.covariance = NavMatrix::Identity() * 1e-4;
+    estimator.InitializeFromState(start);
+    Feature f;
+    f.uv_px = {100.0, 200.0};
+    f.modality = modality;
+    estimator.AddFeatures(0, {f}, k);
+    ASSERT_EQ(estimator.filter().state().ActiveCount(), 1);
+    const std::int64_t id = estimator.filter().state().slots[0].id;
+    // Matched in every frame: a visual feature stays; a depth feature is retired in the frame
+    // it turns 5 frames old.
+    for (int frame = 1; frame <= 8; ++frame) {
+      const EstimatorUpdateReport r = estimator.AddFeatures(frame * 100'000'000, {f}, k);
+      const bool expected = modality == FeatureModality::kVisual || frame < 5;
+      EXPECT_EQ(Tracks(estimator, id), expected) << static_cast<int>(modality) << " " << frame;
+      EXPECT_EQ(r.frame.lost, modality == FeatureModality::kDepth && frame == 5 ? 1 : 0) << frame;
+    }
+  }
+}
+
 // The feature of TrackingOneFeature seen `offset` px to the right in the next frame, with
 // descriptor `second`; returns the tracked slot after that update. No IMU: the state is held
 // between the frames.

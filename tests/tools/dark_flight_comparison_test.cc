@@ -3,11 +3,11 @@
 // the harness must tell the two apart on their rates, not on one chosen seed.
 //
 // Measured over seeds 1-20 (`dve study` of the scenario, README "Estimator settings,
-// measured"): the multimodal estimator meets every criterion on 18 (90 % [70 %, 97 %] Wilson)
-// and reaches the end on all 20; of seeds 1-8 it meets them on 8 and reaches the end on 8. The
-// vision-only one meets them on none of the 20: it is lost after 15-32 s, with nothing to
-// track in the dark. At 90 % a study of 8 meets the criteria at least 5 times with probability
-// 0.99.
+// measured"): the multimodal estimator meets every criterion on all 20 (100 % [84 %, 100 %]
+// Wilson), and so on seeds 1-8. The build before met them on 18 of 20 and reached the end on
+// all 20. The vision-only one meets them on none of the 20: it is lost after 15-32 s, with
+// nothing to track in the dark. Even at the interval's lower end, 84 %, a study of 8 meets the
+// criteria at least 5 times with probability 0.97.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 

@@ -71,6 +71,8 @@ TEST(FilterConfigTest, Features) {
                 "features.consensus_chi2: must be >= 0, got -1");
   ExpectMessage([](FilterConfig& c) { c.features.max_misses = -1; },
                 "features.max_misses: must be >= 0, got -1");
+  ExpectMessage([](FilterConfig& c) { c.features.max_depth_feature_age_frames = -1; },
+                "features.max_depth_feature_age_frames: must be >= 0, got -1");
   ExpectMessage([](FilterConfig& c) { c.features.min_spacing_px = -5; },
                 "features.min_spacing_px: must be >= 0, got -5");
   ExpectMessage([](FilterConfig& c) { c.features.image_margin_px = -1; },
@@ -170,8 +172,8 @@ TEST(FilterConfigTest, SerializeNamesEveryFieldOnce) {
   std::vector<std::string> sorted = collector.keys;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
-  // gravity + imu_noise 4 + extrinsics 4 + features 16 + depth 13 + init 9 + health 4.
-  EXPECT_EQ(collector.keys.size(), 54u);
+  // gravity + imu_noise 4 + extrinsics 4 + features 17 + depth 13 + init 9 + health 4.
+  EXPECT_EQ(collector.keys.size(), 55u);
   EXPECT_THAT(collector.keys, ::testing::Contains("features.gate_chi2"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.median_max_relative_sigma"));
   EXPECT_THAT(collector.keys, ::testing::Contains("depth.edge_sigma_fraction"));
