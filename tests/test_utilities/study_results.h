@@ -3,6 +3,7 @@
 // Reading what a study folder holds, for the study tests.
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -35,10 +36,14 @@ struct CellOutcomes {
   int runs = 0;
   int passed = 0;           ///< outcome pass: every criterion met
   int reached_the_end = 0;  ///< outcome pass or criteria_missed
+  /// Mean of metrics.track_audit_off_share over the runs that have it; NaN when none does.
+  double mean_track_audit_off_share = std::numeric_limits<double>::quiet_NaN();
 };
 
 inline CellOutcomes ReadCellOutcomes(const std::filesystem::path& cell_dir) {
   CellOutcomes cell;
+  double audit_sum = 0.0;
+  int audited = 0;
   for (const auto& entry : std::filesystem::directory_iterator(cell_dir)) {
     if (!entry.is_directory()) continue;
     const nlohmann::json result = nlohmann::json::parse(ReadBytes(entry.path() / "result.json"));
@@ -46,7 +51,13 @@ inline CellOutcomes ReadCellOutcomes(const std::filesystem::path& cell_dir) {
     const std::string outcome = result["outcome"];
     cell.passed += outcome == "pass";
     if (outcome == "pass" || outcome == "criteria_missed") ++cell.reached_the_end;
+    const nlohmann::json& off_share = result["metrics"]["track_audit_off_share"];
+    if (off_share.is_number()) {
+      audit_sum += off_share.get<double>();
+      ++audited;
+    }
   }
+  if (audited > 0) cell.mean_track_audit_off_share = audit_sum / audited;
   return cell;
 }
 

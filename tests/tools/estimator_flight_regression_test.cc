@@ -49,12 +49,17 @@ TEST(EstimatorFlightRegressionTest, TheEstimatorScenariosPassAtTheirMeasuredRate
   const CellOutcomes handheld = ReadCellOutcomes(out + "/runs/cell_001");
   ASSERT_EQ(lowlight.runs, 4);
   ASSERT_EQ(handheld.runs, 4);
-  // Measured over seeds 1-20 (README "Estimator settings, measured"): the default scenario
-  // meets its criteria on 20 (100 % [84 %, 100 %] Wilson), the dark room on 18 (90 % [70 %,
-  // 97 %]); seeds 1-4 on all four, both. The bounds hold for a change that keeps the rates with
-  // probability 0.99 (at least two of four even at 84 %) and 0.95 (three of four at 90 %).
+  // Measured over seeds 1-20 (README "Estimator settings, measured"): both scenarios meet
+  // their criteria on all 20 (100 % [84 %, 100 %] Wilson), and so on seeds 1-4. The bounds
+  // hold for a change that keeps the rates with probability 0.99 (at least two of four even at
+  // 84 %) and 0.88 (three of four at 84 %); the build before met the dark room's on 18 of 20.
   EXPECT_GE(lowlight.passed, 2) << study.output;
   EXPECT_GE(handheld.passed, 3) << study.output;
+  // The track audit's off share: over seeds 1-20 a mean of 0.063 (default) and 0.071 (dark
+  // room), one seed's standard deviation 0.012 and 0.013, at most 0.090 and 0.092; seeds 1-4
+  // give 0.059 and 0.070. The bar is 0.10; the build before gave 0.25 and 0.19.
+  EXPECT_LE(lowlight.mean_track_audit_off_share, 0.10) << study.output;
+  EXPECT_LE(handheld.mean_track_audit_off_share, 0.10) << study.output;
 }
 
 TEST(EstimatorFlightRegressionTest, LowLightRectangleAt320x240For14sReportsItsCriteria) {
