@@ -261,15 +261,17 @@ TEST(EstimatorTest, DepthFeaturesGetTheirOwnPixelNoise) {
   EXPECT_NEAR(depth, 4.0 * visual, 1e-15);
 }
 
-// An estimator started at rest with a small covariance that has taken one feature at
-// (100, 200) from a frame at t = 0.
-std::unique_ptr<Estimator> TrackingOneFeature(const FilterConfig& config) {
+// An estimator started at rest with a small covariance that has taken one feature of
+// `modality` at (100, 200) from a frame at t = 0.
+std::unique_ptr<Estimator> TrackingOneFeature(
+    const FilterConfig& config, FeatureModality modality = FeatureModality::kVisual) {
   auto estimator = std::make_unique<Estimator>(config);
   StateEstimate start;
   start.covariance = NavMatrix::Identity() * 1e-4;
   estimator->InitializeFromState(start);
   Feature f;
   f.uv_px = {100.0, 200.0};
+  f.modality = modality;
   estimator->AddFeatures(0, {f}, CameraIntrinsics{});
   return estimator;
 }
@@ -302,15 +304,12 @@ TEST(EstimatorTest, RetiresDepthFeaturesAtTheirAgeLimit) {
   for (const FeatureModality modality : {FeatureModality::kVisual, FeatureModality::kDepth}) {
     FilterConfig config;
     config.features.max_depth_feature_age_frames = 5;
-    Estimator estimator(config);
-    StateEstimate start;
-    start.covariance = NavMatrix::Identity() * 1e-4;
-    estimator.InitializeFromState(start);
-    Feature f;
+    const std::unique_ptr<Estimator> tracking = TrackingOneFeature(config, modality);
+    Estimator& estimator = *tracking;
+    ASSERT_EQ(estimator.filter().state().ActiveCount(), 1);
+    Feature f;  // the same detection again in every frame
     f.uv_px = {100.0, 200.0};
     f.modality = modality;
-    estimator.AddFeatures(0, {f}, k);
-    ASSERT_EQ(estimator.filter().state().ActiveCount(), 1);
     const std::int64_t id = estimator.filter().state().slots[0].id;
     // Matched in every frame: a visual feature stays; a depth feature is retired in the frame
     // it turns 5 frames old.
