@@ -4,6 +4,7 @@ add_library(dve_features
   features_config.cc
   visual_score.cc
   depth_hole_fill.cc
+  valid_depth_smoothing.cc
   depth_score.cc
   keypoint_depth.cc
   keypoint_selection.cc

@@ -7,8 +7,30 @@
 #include <opencv2/imgproc.hpp>
 
 #include "estimator/core/assert.h"
+#include "estimator/core/vector_clones.h"
+#include "estimator/features/valid_depth_smoothing.h"
 
 namespace dve {
+namespace {
+
+/// du[i] = round(c x[i] - s y[i]), dv[i] = round(s x[i] + c y[i]) for i < n, halves rounded up.
+/// A loop of its own, on pointers that alias nothing else, so that it vectorises: beyond 2 m
+/// the pattern scale changes from candidate to candidate, and every describe rotates anew.
+DVE_VECTOR_CLONES
+void RotateAndRound(const double* __restrict x, const double* __restrict y, int n, double c,
+                    double s, int* __restrict du, int* __restrict dv) {
+  // floor(v) for |v| < 2^31 (std::floor needs SSE4.1).
+  const auto floor_to_int = [](double v) {
+    const int t = static_cast<int>(v);
+    return t - static_cast<int>(static_cast<double>(t) > v);
+  };
+  for (int i = 0; i < n; ++i) {
+    du[i] = floor_to_int(c * x[i] - s * y[i] + 0.5);
+    dv[i] = floor_to_int(s * x[i] + c * y[i] + 0.5);
+  }
+}
+
+}  // namespace
 
 BrandExtractor::BrandExtractor(const BrandConfig& config, const BrandPattern& pattern)
     : config_(config), pattern_(pattern) {
@@ -36,9 +58,9 @@ void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
   for (int u = 0; u < gray.cols; ++u) ray_x_[u] = (u - intrinsics.cx) * inv_fx;
   for (int v = 0; v < gray.rows; ++v) ray_y_[v] = (v - intrinsics.cy) * inv_fy;
   if (patch_test_) cv::integral(gray, integral_, CV_32S);
-  if (sample_cache_.size() != gray.total()) sample_cache_.resize(gray.total());
-  if (sample_stamp_.size() != gray.total() || ++frame_stamp_ == 0) {
-    sample_stamp_.assign(gray.total(), 0);
+  if (sample_cache_.size() != gray.total() || ++frame_stamp_ == 0) {
+    sample_cache_.assign(gray.total(), Sample{});
+    sample_intensity_.assign(gray.total(), 0.0);
     frame_stamp_ = 1;
   }
 
@@ -47,14 +69,7 @@ void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
     smooth_depth_ = depth;
     return;
   }
-  // Box smoothing that refuses to mix in invalid pixels: a box that holds any invalid pixel
-  // gives 0 (invalid), so normals never lean toward the 0 of a hole. Beyond the image border
-  // the edge pixels are repeated.
-  const cv::Size box(2 * h + 1, 2 * h + 1);
-  cv::compare(depth, 0.0, invalid_, cv::CMP_LE);
-  cv::dilate(invalid_, invalid_near_, cv::getStructuringElement(cv::MORPH_RECT, box));
-  cv::boxFilter(depth, smooth_depth_, CV_32F, box, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
-  smooth_depth_.setTo(0.0f, invalid_near_);
+  SmoothValidDepth(depth, h, smooth_depth_);
 }
 
 // inline: these run for each of the 512 samples of a keypoint, from Describe only.
@@ -103,16 +118,19 @@ inline bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,
   return true;
 }
 
-inline const BrandExtractor::Sample& BrandExtractor::SampleAt(int u, int v) const {
-  const std::size_t index = static_cast<std::size_t>(v) * gray_.cols + u;
+inline void BrandExtractor::ComputeSample(std::size_t index) const {
   Sample& sample = sample_cache_[index];
-  if (sample_stamp_[index] != frame_stamp_) {
-    sample_stamp_[index] = frame_stamp_;
-    sample.intensity = PatchIntensity(u, v);
-    sample.has_normal = PointAndNormal(u, v, sample.point, sample.normal);
-    if (!sample.has_normal) sample.point = sample.normal = Eigen::Vector3d::Zero();
+  if (sample.stamp == frame_stamp_) return;  // a pixel that a describe samples twice
+  const int u = static_cast<int>(index % gray_.cols), v = static_cast<int>(index / gray_.cols);
+  sample.stamp = frame_stamp_;
+  sample_intensity_[index] = PatchIntensity(u, v);
+  Eigen::Vector3d point;
+  if (PointAndNormal(u, v, point, sample.normal)) {
+    sample.depth_m = static_cast<float>(point.z());  // the smoothed float, exactly
+  } else {
+    sample.normal = Eigen::Vector3d::Zero();
+    sample.depth_m = 0.0f;
   }
-  return sample;
 }
 
 double BrandExtractor::Orientation(int u, int v, double scale, double keypoint_depth_m) const {
@@ -156,18 +174,25 @@ double BrandExtractor::Orientation(int u, int v, double scale, double keypoint_d
   return (x == 0.0 && y == 0.0) ? 0.0 : std::atan2(y, x);
 }
 
-void BrandExtractor::PairTests(const Sample* const* samples, BrandResult& out) const {
+void BrandExtractor::PairTests(const std::uint32_t* pixel, const int* u, const int* v,
+                               BrandResult& out) const {
   // Each comparison is a coin flip to the branch predictor, so the bits are packed into words
   // without branches (& rather than &&: every operand is defined, missing normals are zero).
   constexpr int kWordBits = 64;
   std::array<std::uint64_t, kBrandPairCount / kWordBits> visual{}, depth{};
+  const auto point = [this](const Sample& sample, int su, int sv) {
+    const double z = sample.depth_m;  // back-projected as PointAndNormal does
+    return Eigen::Vector3d(ray_x_[su] * z, ray_y_[sv] * z, z);
+  };
   for (int i = 0; i < kBrandPairCount; ++i) {
-    const Sample& a = *samples[2 * i];
-    const Sample& b = *samples[2 * i + 1];
-    const bool visual_bit = a.intensity < b.intensity;
-    const bool depth_bit = a.has_normal & b.has_normal &
-                           (a.normal.dot(b.normal) <= cos_normal_angle_) &
-                           ((a.point - b.point).dot(a.normal - b.normal) < 0.0);
+    const int ia = 2 * i, ib = 2 * i + 1;
+    const Sample& a = sample_cache_[pixel[ia]];
+    const Sample& b = sample_cache_[pixel[ib]];
+    const bool visual_bit = sample_intensity_[pixel[ia]] < sample_intensity_[pixel[ib]];
+    const bool depth_bit =
+        (a.depth_m > 0.0f) & (b.depth_m > 0.0f) &
+        (a.normal.dot(b.normal) <= cos_normal_angle_) &
+        ((point(a, u[ia], v[ia]) - point(b, u[ib], v[ib])).dot(a.normal - b.normal) < 0.0);
     visual[i / kWordBits] |= std::uint64_t{visual_bit} << (i % kWordBits);
     depth[i / kWordBits] |= std::uint64_t{depth_bit} << (i % kWordBits);
   }
@@ -191,17 +216,9 @@ const BrandExtractor::SampleOffsetTable& BrandExtractor::SampleOffsets(double c,
                                                                       double s) const {
   if (c == offsets_c_ && s == offsets_s_) return sample_offsets_;
   offsets_c_ = c, offsets_s_ = s;
-  // floor(v) for |v| < 2^31, written so that the loop vectorises (std::floor needs SSE4.1).
-  const auto floor_to_int = [](double v) {
-    const int t = static_cast<int>(v);
-    return t - static_cast<int>(static_cast<double>(t) > v);
-  };
   // Round to nearest (BRAND truncated, research notes 1.3).
-  for (int i = 0; i < 2 * kBrandPairCount; ++i) {
-    const double x = pattern_x_[i], y = pattern_y_[i];
-    sample_offsets_.du[i] = floor_to_int(c * x - s * y + 0.5);
-    sample_offsets_.dv[i] = floor_to_int(s * x + c * y + 0.5);
-  }
+  RotateAndRound(pattern_x_.data(), pattern_y_.data(), 2 * kBrandPairCount, c, s,
+                 sample_offsets_.du.data(), sample_offsets_.dv.data());
   return sample_offsets_;
 }
 
@@ -220,14 +237,23 @@ BrandResult BrandExtractor::DescribeAt(const Eigen::Vector2d& uv_px,
 
   const double c = std::cos(out.angle_rad) * out.scale, s = std::sin(out.angle_rad) * out.scale;
   const auto& offsets = SampleOffsets(c, s);
-  // All 512 sample points first, then the 256 tests: the samples not yet cached are long,
-  // independent normal computations that the processor overlaps.
-  std::array<const Sample*, 2 * kBrandPairCount> samples;
-  for (int i = 0; i < 2 * kBrandPairCount; ++i) {
-    samples[i] = &SampleAt(std::clamp(u + offsets.du[i], 0, cols - 1),
-                           std::clamp(v + offsets.dv[i], 0, rows - 1));
+  // All 512 sample pixels first, noting without a branch those not yet cached: the cache
+  // lines of the lookups then load side by side, where a branch on each one (mispredicted at
+  // every missing sample) would wait for them in turn. Then the missing samples, then the 256
+  // tests.
+  constexpr int kSamples = 2 * kBrandPairCount;
+  std::array<std::uint32_t, kSamples> pixel, missing;
+  std::array<int, kSamples> su, sv;
+  int missing_count = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    su[i] = std::clamp(u + offsets.du[i], 0, cols - 1);
+    sv[i] = std::clamp(v + offsets.dv[i], 0, rows - 1);
+    pixel[i] = static_cast<std::uint32_t>(sv[i] * cols + su[i]);
+    missing[missing_count] = pixel[i];
+    missing_count += sample_cache_[pixel[i]].stamp != frame_stamp_;
   }
-  PairTests(samples.data(), out);
+  for (int k = 0; k < missing_count; ++k) ComputeSample(missing[k]);
+  PairTests(pixel.data(), su.data(), sv.data(), out);
   return out;
 }
 

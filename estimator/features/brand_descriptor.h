@@ -70,22 +70,27 @@ class BrandExtractor {
   const cv::Mat& depth() const { return depth_; }
 
  private:
-  /// What the two tests need of one sample point: one cache line per pixel of SampleAt's cache.
-  struct alignas(64) Sample {
-    double intensity = 0.0;  ///< eq. 4 patch mean minus I_DN (or the pixel, eq. 3) [DN]
-    bool has_normal = false;
-    Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< back-projected point in C [m]
+  /// What the depth test needs of one sample point, half a cache line per pixel of the sample
+  /// cache (the point is recomputed from the pixel and the depth); its patch intensity is kept
+  /// apart, in sample_intensity_.
+  struct alignas(32) Sample {
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit normal toward the camera
+    float depth_m = 0.0f;  ///< smoothed depth [m]; 0 where the pixel has no normal
+    /// The frame the entry was computed in (SetFrame moves the frame stamp on instead of
+    /// clearing the cache).
+    std::uint8_t stamp = 0;
   };
 
-  /// The sample at one pixel, computed on its first use in this frame: guided matching
-  /// describes many candidates a pixel or two apart, whose patterns land on the same pixels.
-  const Sample& SampleAt(int u, int v) const;
+  /// Computes the cache entry of pixel `index` (row-major) unless this frame already has:
+  /// samples are computed on their first use in a frame, as guided matching describes many
+  /// candidates a pixel or two apart, whose patterns land on the same pixels.
+  void ComputeSample(std::size_t index) const;
   double PatchIntensity(int u, int v) const;
   bool PointAndNormal(int u, int v, Eigen::Vector3d& point, Eigen::Vector3d& normal) const;
   double Orientation(int u, int v, double scale, double keypoint_depth_m) const;
-  /// Both strings from the per-point samples (pair i uses samples 2i and 2i + 1).
-  void PairTests(const Sample* const* samples, BrandResult& out) const;
+  /// Both strings from the samples at pixels (u[i], v[i]) of cache index pixel[i] (pair i
+  /// uses samples 2i and 2i + 1).
+  void PairTests(const std::uint32_t* pixel, const int* u, const int* v, BrandResult& out) const;
   /// The pattern's 512 sample offsets [px] (sample 2i and 2i + 1 are pair i's), rotated by
   /// c = cos(angle) scale, s = sin(angle) scale and rounded.
   struct SampleOffsetTable {
@@ -106,16 +111,15 @@ class BrandExtractor {
   cv::Mat depth_;
   cv::Mat integral_;        ///< CV_32SC1, (rows+1) x (cols+1)
   cv::Mat smooth_depth_;    ///< box-smoothed depth [m], 0 where the box saw an invalid pixel
-  cv::Mat invalid_, invalid_near_;  ///< scratch masks, kept to reuse their memory
   CameraIntrinsics intrinsics_;
   /// Normalised ray coordinates (u - cx) / fx of each column and (v - cy) / fy of each row,
   /// tabulated once per frame: the normals need them at 5 pixels of each of 512 samples.
   std::vector<double> ray_x_, ray_y_;
-  /// SampleAt's cache, row-major over the frame: an entry is valid where its stamp equals the
-  /// frame's (SetFrame moves the frame stamp on instead of clearing the cache). The stamps are
-  /// a byte each, so that a lookup that misses finds that out without touching the entry.
+  /// The sample cache, row-major over the frame: an entry is valid where its stamp equals the
+  /// frame's.
   mutable std::vector<Sample> sample_cache_;
-  mutable std::vector<std::uint8_t> sample_stamp_;
+  /// Each cached pixel's eq. 4 patch mean minus I_DN (or the pixel, eq. 3) [DN].
+  mutable std::vector<double> sample_intensity_;
   std::uint8_t frame_stamp_ = 0;
   /// The pattern's sample points as doubles, in SampleOffsetTable's order.
   std::array<double, 2 * kBrandPairCount> pattern_x_{}, pattern_y_{};

@@ -13,8 +13,10 @@
 #include "sim/dataset/export_scenario.h"
 #include "sim/dataset/text_table.h"
 #include "sim/loop/estimate_feedback.h"
+#include "sim/loop/loop_timing.h"
 #include "sim/loop/pass_criteria.h"
 #include "sim/loop/run_recorder.h"
+#include "sim/loop/wall_time.h"
 #include "sim/output/atomic_file.h"
 #include "sim/render/depth_image.h"
 #include "sim/render/renderer.h"
@@ -181,6 +183,8 @@ RunResult Replay(DatasetReader& reader, const ReplaySetup& setup, const std::str
   }
 
   LoopSummary s;
+  LoopTiming timing;   // front end and filter, as a run splits them
+  double load_s = 0.0;  // reading and decoding the frames [s]
   std::vector<FrameRecord> frames;
   // The loop records at every multiple of the control period: the first one at or after the
   // data's start (integer division truncates toward zero, which rounds a negative up).
@@ -196,16 +200,22 @@ RunResult Replay(DatasetReader& reader, const ReplaySetup& setup, const std::str
       if (imu_t <= frame_t) {  // an IMU sample first, as the loop senses them in one tick
         ImuSample sample = imu[i++];
         sample.t -= offset;
+        const WallClock::time_point imu_start = WallClock::now();
         feedback.AddImu(sample);
+        timing.filter_s += SecondsSince(imu_start);
         ++s.imu_samples;
       } else {
+        const WallClock::time_point load_start = WallClock::now();
         RgbdFrame frame = reader.LoadFrame(j++, setup.intrinsics);
+        load_s += SecondsSince(load_start);
         const auto exact = setup.exact_depths.find(frame.t);
         if (exact != setup.exact_depths.end()) RestoreExactDepths(exact->second, frame.depth);
         frame.t -= offset;
         double front_end_s = 0.0, filter_s = 0.0;
         FrameRecord record;
         record.update = feedback.AddRgbd(frame, &front_end_s, &filter_s);
+        timing.front_end_s += front_end_s;
+        timing.filter_s += filter_s;
         record.mean_grey = MeanGrey(frame.color);
         const auto grey = setup.scene_mean_grey_dn.find(frame.t + offset);
         record.render_mean_grey = grey != setup.scene_mean_grey_dn.end() ? grey->second : kNaN;
@@ -280,6 +290,8 @@ RunResult Replay(DatasetReader& reader, const ReplaySetup& setup, const std::str
   if (s.diverged) result.reason = s.stop_reason;
   RunDiagnostics& d = result.diagnostics;
   d.summary = s;
+  d.timing = timing;
+  d.frame_load_s = load_s;
   if (score) {
     d.has_estimate = true;
     d.ate_rmse_m = m.ate_rmse_m = score->posyaw.ate.translation_m.rmse;

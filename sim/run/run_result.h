@@ -42,6 +42,7 @@ struct RunDiagnostics {
   double map_fuse_s = 0.0;   ///< wall time fusing depth during the run [s]
   double map_score_s = 0.0;  ///< wall time scoring the maps after it [s]
   double map_write_s = 0.0;  ///< wall time writing the map files and figure [s]
+  double frame_load_s = 0.0; ///< a replay's wall time reading and decoding its frames [s]
 };
 
 /// What one run gave: computed in memory by RunScenario and written as result.json (schema

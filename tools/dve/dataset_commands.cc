@@ -116,6 +116,12 @@ int Replay(const ReplayArguments& args) {
   const RunResult result = dataset::Replay(*reader, setup, run_dir.staging().string());
   run_dir.Commit();
   const RunDiagnostics& d = result.diagnostics;
+  const long frames = d.summary.camera_frames;
+  std::printf("time: front end %.2f s, filter %.2f s (%.2f ms a frame together, %ld frames); "
+              "reading the frames %.2f s\n",
+              d.timing.front_end_s, d.timing.filter_s,
+              frames > 0 ? 1e3 * (d.timing.front_end_s + d.timing.filter_s) / frames : 0.0,
+              frames, d.frame_load_s);
   if (d.has_estimate) {
     std::printf("estimate: ATE RMSE %.4f m (posyaw), %.4f m (no alignment); final drift %.3f %% "
                 "of %.2f m\n",

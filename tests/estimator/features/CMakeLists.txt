@@ -5,3 +5,5 @@ dve_test(keypoint_selection_test keypoint_selection_test.cc LIBS dve_features LA
 dve_test(matching_test matching_test.cc LIBS dve_features LABELS unit)
 dve_test(depth_hole_fill_test depth_hole_fill_test.cc LIBS dve_features LABELS unit)
 dve_test(keypoint_depth_test keypoint_depth_test.cc LIBS dve_features LABELS unit)
+dve_test(valid_depth_smoothing_test valid_depth_smoothing_test.cc LIBS dve_features LABELS unit)
+target_link_libraries(valid_depth_smoothing_test PRIVATE opencv_imgproc)
