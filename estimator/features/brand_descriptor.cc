@@ -61,6 +61,7 @@ void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
   if (sample_cache_.size() != gray.total() || ++frame_stamp_ == 0) {
     sample_cache_.assign(gray.total(), Sample{});
     sample_intensity_.assign(gray.total(), 0.0);
+    sample_stamp_.assign(gray.total(), 0);
     frame_stamp_ = 1;
   }
 
@@ -119,10 +120,10 @@ inline bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,
 }
 
 inline void BrandExtractor::ComputeSample(std::size_t index) const {
+  if (sample_stamp_[index] == frame_stamp_) return;  // a pixel that a describe samples twice
+  sample_stamp_[index] = frame_stamp_;
   Sample& sample = sample_cache_[index];
-  if (sample.stamp == frame_stamp_) return;  // a pixel that a describe samples twice
   const int u = static_cast<int>(index % gray_.cols), v = static_cast<int>(index / gray_.cols);
-  sample.stamp = frame_stamp_;
   sample_intensity_[index] = PatchIntensity(u, v);
   Eigen::Vector3d point;
   if (PointAndNormal(u, v, point, sample.normal)) {
@@ -250,7 +251,7 @@ BrandResult BrandExtractor::DescribeAt(const Eigen::Vector2d& uv_px,
     sv[i] = std::clamp(v + offsets.dv[i], 0, rows - 1);
     pixel[i] = static_cast<std::uint32_t>(sv[i] * cols + su[i]);
     missing[missing_count] = pixel[i];
-    missing_count += sample_cache_[pixel[i]].stamp != frame_stamp_;
+    missing_count += sample_stamp_[pixel[i]] != frame_stamp_;
   }
   for (int k = 0; k < missing_count; ++k) ComputeSample(missing[k]);
   PairTests(pixel.data(), su.data(), sv.data(), out);

@@ -76,9 +76,6 @@ class BrandExtractor {
   struct alignas(32) Sample {
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit normal toward the camera
     float depth_m = 0.0f;  ///< smoothed depth [m]; 0 where the pixel has no normal
-    /// The frame the entry was computed in (SetFrame moves the frame stamp on instead of
-    /// clearing the cache).
-    std::uint8_t stamp = 0;
   };
 
   /// Computes the cache entry of pixel `index` (row-major) unless this frame already has:
@@ -116,8 +113,10 @@ class BrandExtractor {
   /// tabulated once per frame: the normals need them at 5 pixels of each of 512 samples.
   std::vector<double> ray_x_, ray_y_;
   /// The sample cache, row-major over the frame: an entry is valid where its stamp equals the
-  /// frame's.
+  /// frame's (SetFrame moves the frame stamp on instead of clearing the cache). The stamps are
+  /// a byte each, 64 pixels to a cache line, as every lookup reads one.
   mutable std::vector<Sample> sample_cache_;
+  mutable std::vector<std::uint8_t> sample_stamp_;
   /// Each cached pixel's eq. 4 patch mean minus I_DN (or the pixel, eq. 3) [DN].
   mutable std::vector<double> sample_intensity_;
   std::uint8_t frame_stamp_ = 0;
