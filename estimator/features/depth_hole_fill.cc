@@ -12,23 +12,33 @@
 #endif
 
 #include "estimator/core/assert.h"
+#include "estimator/core/vector_clones.h"
 
 namespace dve {
 
 namespace {
 
+/// valid[u] = 1 where pixel u of a row has a return (branch-free, so that it vectorises).
+DVE_VECTOR_CLONES
+void ValidMask(const float* __restrict z, int cols, std::uint8_t* __restrict valid) {
+  for (int u = 0; u < cols; ++u) valid[u] = static_cast<std::uint8_t>(z[u] > 0.0f);
+}
+
 /// valid[u] = number of pixels with a return among the 8 neighbours of inner pixel u of a row
-/// (1 .. cols - 2), and fill[u] = 1 where u itself has none and at least min_valid of them do;
-/// branch-free so that it vectorises: most holes are in large invalid areas (beyond the D435's
-/// range) and are settled by this count alone.
-void CountValidNeighbours(const float* up, const float* mid, const float* down, int cols,
-                          int min_valid, std::uint8_t* valid, std::uint8_t* fill) {
+/// (1 .. cols - 2), from the rows' masks, and fill[u] = 1 where u itself has none and at least
+/// min_valid of them do; byte arithmetic without a branch, so that it vectorises 16 or 32
+/// pixels an instruction: most holes are in large invalid areas (beyond the D435's range) and
+/// are settled by this count alone.
+DVE_VECTOR_CLONES
+void CountValidNeighbours(const std::uint8_t* __restrict up, const std::uint8_t* __restrict mid,
+                          const std::uint8_t* __restrict down, int cols, int min_valid,
+                          std::uint8_t* __restrict valid, std::uint8_t* __restrict fill) {
   for (int u = 1; u + 1 < cols; ++u) {
-    valid[u] = static_cast<std::uint8_t>((up[u - 1] > 0.0f) + (up[u] > 0.0f) + (up[u + 1] > 0.0f) +
-                                         (mid[u - 1] > 0.0f) + (mid[u + 1] > 0.0f) +
-                                         (down[u - 1] > 0.0f) + (down[u] > 0.0f) +
-                                         (down[u + 1] > 0.0f));
-    fill[u] = static_cast<std::uint8_t>(!(mid[u] > 0.0f) & (valid[u] >= min_valid));
+    const std::uint8_t count = static_cast<std::uint8_t>(
+        up[u - 1] + up[u] + up[u + 1] + mid[u - 1] + mid[u + 1] + down[u - 1] + down[u] +
+        down[u + 1]);
+    valid[u] = count;
+    fill[u] = static_cast<std::uint8_t>((mid[u] == 0) & (count >= min_valid));
   }
 }
 
@@ -101,27 +111,43 @@ void FillDepthHoles(const cv::Mat& depth, int min_valid_neighbours, cv::Mat& out
   DVE_DEMAND(out.data == nullptr || out.data != depth.data);
   depth.copyTo(out);
   const int rows = depth.rows, cols = depth.cols;
+  if (rows < 3) return;
   std::vector<std::uint8_t> valid_count(cols), to_fill(cols, 0);
+  // The validity masks of rows v - 1, v and v + 1, in a ring of three.
+  std::vector<std::uint8_t> masks(3 * static_cast<std::size_t>(cols));
+  const auto mask_of = [&](int v) { return masks.data() + (v % 3) * static_cast<std::size_t>(cols); };
+  ValidMask(depth.ptr<float>(0), cols, mask_of(0));
+  ValidMask(depth.ptr<float>(1), cols, mask_of(1));
   for (int v = 1; v < rows - 1; ++v) {
     const float* up = depth.ptr<float>(v - 1);
     const float* mid = depth.ptr<float>(v);
     const float* down = depth.ptr<float>(v + 1);
     float* out_row = out.ptr<float>(v);
-    CountValidNeighbours(up, mid, down, cols, min_valid_neighbours, valid_count.data(),
-                         to_fill.data());
+    ValidMask(down, cols, mask_of(v + 1));
+    CountValidNeighbours(mask_of(v - 1), mask_of(v), mask_of(v + 1), cols, min_valid_neighbours,
+                         valid_count.data(), to_fill.data());
     int u = 1;
 #if defined(__SSE2__)
-    // Four pixels at a time where any of them is to be filled; the last few one by one.
-    for (; u + kLanes < cols; u += kLanes) {
+    // Four pixels at a time where any of them is to be filled, eight flags checked at once;
+    // the last few one by one.
+    const auto fill_four = [&](int w) {
       std::uint32_t flags;
-      std::memcpy(&flags, to_fill.data() + u, sizeof flags);
-      if (flags == 0) continue;  // most pixels: valid, or a hole too large to fill
+      std::memcpy(&flags, to_fill.data() + w, sizeof flags);
+      if (flags == 0) return;
       float medians[kLanes];
-      MediansOfValidNeighbours(up, mid, down, u, valid_count.data(), medians);
+      MediansOfValidNeighbours(up, mid, down, w, valid_count.data(), medians);
       for (int j = 0; j < kLanes; ++j) {
-        if (to_fill[u + j]) out_row[u + j] = medians[j];
+        if (to_fill[w + j]) out_row[w + j] = medians[j];
       }
+    };
+    for (; u + 2 * kLanes < cols; u += 2 * kLanes) {
+      std::uint64_t eight_flags;
+      std::memcpy(&eight_flags, to_fill.data() + u, sizeof eight_flags);
+      if (eight_flags == 0) continue;  // most pixels: valid, or a hole too large to fill
+      fill_four(u);
+      fill_four(u + kLanes);
     }
+    for (; u + kLanes < cols; u += kLanes) fill_four(u);
 #endif
     for (; u < cols - 1; ++u) {
       if (to_fill[u]) out_row[u] = MedianOfValidNeighbours(up, mid, down, u, valid_count[u]);

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "estimator/core/assert.h"
+#include "estimator/core/vector_clones.h"
 
 namespace dve {
 namespace {
@@ -30,6 +33,39 @@ bool FoldedGradientAngleDeg(const cv::Mat& depth, int u, int v, double& angle_de
   if (gx == 0.0 && gy == 0.0) return false;
   angle_deg = std::atan2(std::fabs(gy), std::fabs(gx)) * 180.0 / M_PI;
   return true;
+}
+
+/// Eq. 1 for the inner pixels 1 .. cols - 2 of one row (`up`, `mid`, `down`: the depth rows
+/// about it), branch-free (& rather than &&) so that the compiler vectorises it; an invalid
+/// pixel among those used zeroes the result. `n`: the neighbour count as a float, `k`: e(z) =
+/// k z^2.
+DVE_VECTOR_CLONES
+void Eq1Row(const float* __restrict up, const float* __restrict mid,
+            const float* __restrict down, int cols, int neighbours, float n, float k,
+            float* __restrict lap_row, float* __restrict clip_row) {
+  if (neighbours == 4) {
+    for (int u = 1; u < cols - 1; ++u) {
+      const float z = mid[u], zl = mid[u - 1], zr = mid[u + 1], zu = up[u], zd = down[u];
+      const bool valid = (z > 0.0f) & (zl > 0.0f) & (zr > 0.0f) & (zu > 0.0f) & (zd > 0.0f);
+      const float laplacian = zl + zr + zu + zd - n * z;
+      const float score = laplacian - k * (zl * zl + zr * zr + zu * zu + zd * zd);
+      lap_row[u] = valid ? laplacian : 0.0f;
+      clip_row[u] = valid & (score > 0.0f) ? score : 0.0f;
+    }
+    return;
+  }
+  for (int u = 1; u < cols - 1; ++u) {
+    const float z = mid[u];
+    const float a = up[u - 1], b = up[u], c = up[u + 1], d = mid[u - 1], e = mid[u + 1],
+                f = down[u - 1], g = down[u], h = down[u + 1];
+    const bool valid = (z > 0.0f) & (a > 0.0f) & (b > 0.0f) & (c > 0.0f) & (d > 0.0f) &
+                       (e > 0.0f) & (f > 0.0f) & (g > 0.0f) & (h > 0.0f);
+    const float laplacian = a + b + c + d + e + f + g + h - n * z;
+    const float score =
+        laplacian - k * (a * a + b * b + c * c + d * d + e * e + f * f + g * g + h * h);
+    lap_row[u] = valid ? laplacian : 0.0f;
+    clip_row[u] = valid & (score > 0.0f) ? score : 0.0f;
+  }
 }
 
 }  // namespace
@@ -64,44 +100,22 @@ void ComputeDepthScores(const cv::Mat& depth, const DepthScoreConfig& config, De
   // e(z) = k z^2 with k = subpixel / (focal * baseline).
   const float k = static_cast<float>(config.DepthError(1.0));
 
-  // Eq. 1 row by row, branch-free (& rather than &&) so that the compiler vectorises it; an
-  // invalid pixel among those used zeroes the result.
-  for (int v = 1; v < rows - 1; ++v) {
-    const float* up = depth.ptr<float>(v - 1);
-    const float* mid = depth.ptr<float>(v);
-    const float* down = depth.ptr<float>(v + 1);
-    float* lap_row = out.laplacian.ptr<float>(v);
-    float* clip_row = out.clipped.ptr<float>(v);
-    if (config.laplacian_neighbours == 4) {
-      for (int u = 1; u < cols - 1; ++u) {
-        const float z = mid[u], zl = mid[u - 1], zr = mid[u + 1], zu = up[u], zd = down[u];
-        const bool valid = (z > 0.0f) & (zl > 0.0f) & (zr > 0.0f) & (zu > 0.0f) & (zd > 0.0f);
-        const float laplacian = zl + zr + zu + zd - n * z;
-        const float score = laplacian - k * (zl * zl + zr * zr + zu * zu + zd * zd);
-        lap_row[u] = valid ? laplacian : 0.0f;
-        clip_row[u] = valid & (score > 0.0f) ? score : 0.0f;
-      }
-    } else {
-      for (int u = 1; u < cols - 1; ++u) {
-        const float z = mid[u];
-        const float a = up[u - 1], b = up[u], c = up[u + 1], d = mid[u - 1], e = mid[u + 1],
-                    f = down[u - 1], g = down[u], h = down[u + 1];
-        const bool valid = (z > 0.0f) & (a > 0.0f) & (b > 0.0f) & (c > 0.0f) & (d > 0.0f) &
-                           (e > 0.0f) & (f > 0.0f) & (g > 0.0f) & (h > 0.0f);
-        const float laplacian = a + b + c + d + e + f + g + h - n * z;
-        const float score = laplacian - k * (a * a + b * b + c * c + d * d + e * e + f * f +
-                                              g * g + h * h);
-        lap_row[u] = valid ? laplacian : 0.0f;
-        clip_row[u] = valid & (score > 0.0f) ? score : 0.0f;
-      }
-    }
-  }
   std::vector<Candidate> positive;
   for (int v = 1; v < rows - 1; ++v) {
-    const float* clip_row = out.clipped.ptr<float>(v);
-    for (int u = 1; u < cols - 1; ++u) {
+    float* clip_row = out.clipped.ptr<float>(v);
+    Eq1Row(depth.ptr<float>(v - 1), depth.ptr<float>(v), depth.ptr<float>(v + 1), cols,
+           config.laplacian_neighbours, n, k, out.laplacian.ptr<float>(v), clip_row);
+    // The positive scores, in raster order; two clear ones skipped at a time (a score is
+    // +0.0f or positive, so a clear pair is all zero bits), as most pixels have none.
+    int u = 1;
+    for (; u + 2 <= cols - 1; u += 2) {
+      std::uint64_t pair;
+      std::memcpy(&pair, clip_row + u, sizeof pair);
+      if (pair == 0) continue;
       if (clip_row[u] > 0.0f) positive.push_back({u, v, clip_row[u]});
+      if (clip_row[u + 1] > 0.0f) positive.push_back({u + 1, v, clip_row[u + 1]});
     }
+    if (u < cols - 1 && clip_row[u] > 0.0f) positive.push_back({u, v, clip_row[u]});
   }
 
   // Non-maximum suppression over a (2r+1)^2 window; equal values are broken in raster order
