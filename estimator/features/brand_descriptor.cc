@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <cmath>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 #include "estimator/core/assert.h"
@@ -51,6 +52,7 @@ void BrandExtractor::SetFrame(const cv::Mat& gray, const cv::Mat& depth,
   DVE_DEMAND(gray.size() == depth.size());
   gray_ = gray;
   depth_ = depth;
+  oriented_.clear();
   intrinsics_ = intrinsics;
   const double inv_fx = 1.0 / intrinsics.fx, inv_fy = 1.0 / intrinsics.fy;
   ray_x_.resize(gray.cols);
@@ -210,7 +212,15 @@ BrandResult BrandExtractor::Describe(const Eigen::Vector2d& uv_px) const {
 
 BrandResult BrandExtractor::DescribeOriented(const Eigen::Vector2d& uv_px,
                                              double angle_rad) const {
-  return DescribeAt(uv_px, &angle_rad);
+  DVE_DEMAND(!gray_.empty());
+  // The pixel DescribeAt rounds to.
+  const int u = std::clamp(static_cast<int>(std::lround(uv_px.x())), 0, gray_.cols - 1);
+  const int v = std::clamp(static_cast<int>(std::lround(uv_px.y())), 0, gray_.rows - 1);
+  OrientedKey key{static_cast<std::uint32_t>(v * gray_.cols + u), 0};
+  std::memcpy(&key.angle_bits, &angle_rad, sizeof key.angle_bits);
+  const auto [entry, inserted] = oriented_.try_emplace(key);
+  if (inserted) entry->second = DescribeAt(uv_px, &angle_rad);
+  return entry->second;
 }
 
 const BrandExtractor::SampleOffsetTable& BrandExtractor::SampleOffsets(double c,

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <opencv2/core/mat.hpp>
+#include <unordered_map>
 #include <vector>
 
 #include "estimator/core/measurements.h"
@@ -63,7 +64,9 @@ class BrandExtractor {
   BrandResult Describe(const Eigen::Vector2d& uv_px) const;
   /// The same with a given orientation instead of the measured one: guided matching describes
   /// the candidates of a tracked feature with the feature's own angle, which changes little
-  /// between frames while a dark image makes the measured angle noisy.
+  /// between frames while a dark image makes the measured angle noisy. Kept for the rest of
+  /// the frame: the consensus pass and the update that follows it search a feature's
+  /// candidates twice, and about a third of a frame's describes repeat one.
   BrandResult DescribeOriented(const Eigen::Vector2d& uv_px, double angle_rad) const;
 
   /// The frame's registered depth [m], 0 where missing.
@@ -120,6 +123,20 @@ class BrandExtractor {
   /// Each cached pixel's eq. 4 patch mean minus I_DN (or the pixel, eq. 3) [DN].
   mutable std::vector<double> sample_intensity_;
   std::uint8_t frame_stamp_ = 0;
+  /// DescribeOriented's results of this frame, by pixel index and the angle's bits.
+  struct OrientedKey {
+    std::uint32_t pixel;
+    std::uint64_t angle_bits;
+    bool operator==(const OrientedKey& o) const {
+      return pixel == o.pixel && angle_bits == o.angle_bits;
+    }
+  };
+  struct OrientedKeyHash {
+    std::size_t operator()(const OrientedKey& k) const {
+      return std::hash<std::uint64_t>()(k.angle_bits * 0x9E3779B97F4A7C15ull ^ k.pixel);
+    }
+  };
+  mutable std::unordered_map<OrientedKey, BrandResult, OrientedKeyHash> oriented_;
   /// The pattern's sample points as doubles, in SampleOffsetTable's order.
   std::array<double, 2 * kBrandPairCount> pattern_x_{}, pattern_y_{};
   /// SampleOffsets' last result and the c, s it was rotated with.
