@@ -36,7 +36,7 @@ cv::Mat RandomDepth(int rows, int cols, std::uint32_t seed) {
       depth.at<float>(r, c) = dropout(rng) ? 0.0f : static_cast<float>(millimetres(rng) * 1e-3);
     }
   }
-  depth(cv::Rect(cols / 3, rows / 3, cols / 4, rows / 5)).setTo(0.0f);
+  depth(cv::Rect(cols / 3, rows / 3, cols / 4, rows / 5)).setTo(0.0f);  // empty when tiny
   return depth;
 }
 
@@ -47,7 +47,9 @@ bool BitIdentical(const cv::Mat& a, const cv::Mat& b) {
 
 TEST(ValidDepthSmoothingTest, MatchesOpenCvsMaskedBoxFilterBitForBit) {
   for (const int h : {1, 2, 3, 7}) {
-    for (const cv::Size size : {cv::Size(640, 480), cv::Size(37, 23)}) {
+    // Images smaller than the box too: the border repeats over the whole box.
+    for (const cv::Size size : {cv::Size(640, 480), cv::Size(37, 23), cv::Size(3, 2),
+                                cv::Size(1, 5), cv::Size(1, 1)}) {
       const cv::Mat depth = RandomDepth(size.height, size.width, 17u + h);
       cv::Mat smooth;
       SmoothValidDepth(depth, h, smooth);
