@@ -206,20 +206,23 @@ void BrandExtractor::PairTests(const std::uint32_t* pixel, const int* u, const i
   out.descriptor = out.visual_bits | out.depth_bits;
 }
 
+cv::Point BrandExtractor::NearestPixel(const Eigen::Vector2d& uv_px) const {
+  DVE_DEMAND(!gray_.empty());
+  return {std::clamp(static_cast<int>(std::lround(uv_px.x())), 0, gray_.cols - 1),
+          std::clamp(static_cast<int>(std::lround(uv_px.y())), 0, gray_.rows - 1)};
+}
+
 BrandResult BrandExtractor::Describe(const Eigen::Vector2d& uv_px) const {
-  return DescribeAt(uv_px, nullptr);
+  return DescribeAt(NearestPixel(uv_px), nullptr);
 }
 
 BrandResult BrandExtractor::DescribeOriented(const Eigen::Vector2d& uv_px,
                                              double angle_rad) const {
-  DVE_DEMAND(!gray_.empty());
-  // The pixel DescribeAt rounds to.
-  const int u = std::clamp(static_cast<int>(std::lround(uv_px.x())), 0, gray_.cols - 1);
-  const int v = std::clamp(static_cast<int>(std::lround(uv_px.y())), 0, gray_.rows - 1);
-  OrientedKey key{static_cast<std::uint32_t>(v * gray_.cols + u), 0};
+  const cv::Point pixel = NearestPixel(uv_px);
+  OrientedKey key{static_cast<std::uint32_t>(pixel.y * gray_.cols + pixel.x), 0};
   std::memcpy(&key.angle_bits, &angle_rad, sizeof key.angle_bits);
   const auto [entry, inserted] = oriented_.try_emplace(key);
-  if (inserted) entry->second = DescribeAt(uv_px, &angle_rad);
+  if (inserted) entry->second = DescribeAt(pixel, &angle_rad);
   return entry->second;
 }
 
@@ -233,12 +236,9 @@ const BrandExtractor::SampleOffsetTable& BrandExtractor::SampleOffsets(double c,
   return sample_offsets_;
 }
 
-BrandResult BrandExtractor::DescribeAt(const Eigen::Vector2d& uv_px,
-                                       const double* angle_rad) const {
-  DVE_DEMAND(!gray_.empty());
+BrandResult BrandExtractor::DescribeAt(cv::Point pixel, const double* angle_rad) const {
   const int cols = gray_.cols, rows = gray_.rows;
-  const int u = std::clamp(static_cast<int>(std::lround(uv_px.x())), 0, cols - 1);
-  const int v = std::clamp(static_cast<int>(std::lround(uv_px.y())), 0, rows - 1);
+  const int u = pixel.x, v = pixel.y;
   BrandResult out;
   const float z = depth_.at<float>(v, u);
   out.depth_m = z > 0.0f ? z : 0.0;
@@ -253,18 +253,18 @@ BrandResult BrandExtractor::DescribeAt(const Eigen::Vector2d& uv_px,
   // every missing sample) would wait for them in turn. Then the missing samples, then the 256
   // tests.
   constexpr int kSamples = 2 * kBrandPairCount;
-  std::array<std::uint32_t, kSamples> pixel, missing;
+  std::array<std::uint32_t, kSamples> sample_index, missing;
   std::array<int, kSamples> su, sv;
   int missing_count = 0;
   for (int i = 0; i < kSamples; ++i) {
     su[i] = std::clamp(u + offsets.du[i], 0, cols - 1);
     sv[i] = std::clamp(v + offsets.dv[i], 0, rows - 1);
-    pixel[i] = static_cast<std::uint32_t>(sv[i] * cols + su[i]);
-    missing[missing_count] = pixel[i];
-    missing_count += sample_stamp_[pixel[i]] != frame_stamp_;
+    sample_index[i] = static_cast<std::uint32_t>(sv[i] * cols + su[i]);
+    missing[missing_count] = sample_index[i];
+    missing_count += sample_stamp_[sample_index[i]] != frame_stamp_;
   }
   for (int k = 0; k < missing_count; ++k) ComputeSample(missing[k]);
-  PairTests(pixel.data(), su.data(), sv.data(), out);
+  PairTests(sample_index.data(), su.data(), sv.data(), out);
   return out;
 }
 

@@ -99,8 +99,11 @@ class BrandExtractor {
   /// Kept for the next call, as guided matching describes all candidates of a feature with one
   /// angle and, nearer than 2 m, one scale.
   const SampleOffsetTable& SampleOffsets(double c, double s) const;
-  /// Describe and DescribeOriented: `angle_rad` null measures the orientation.
-  BrandResult DescribeAt(const Eigen::Vector2d& uv_px, const double* angle_rad) const;
+  /// The pixel `uv_px` rounds to, clamped to the image.
+  cv::Point NearestPixel(const Eigen::Vector2d& uv_px) const;
+  /// Describe and DescribeOriented at a pixel of NearestPixel: `angle_rad` null measures the
+  /// orientation.
+  BrandResult DescribeAt(cv::Point pixel, const double* angle_rad) const;
 
   BrandConfig config_;
   BrandPattern pattern_;

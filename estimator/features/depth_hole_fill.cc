@@ -115,7 +115,9 @@ void FillDepthHoles(const cv::Mat& depth, int min_valid_neighbours, cv::Mat& out
   std::vector<std::uint8_t> valid_count(cols), to_fill(cols, 0);
   // The validity masks of rows v - 1, v and v + 1, in a ring of three.
   std::vector<std::uint8_t> masks(3 * static_cast<std::size_t>(cols));
-  const auto mask_of = [&](int v) { return masks.data() + (v % 3) * static_cast<std::size_t>(cols); };
+  const auto mask_of = [&](int v) {
+    return masks.data() + (v % 3) * static_cast<std::size_t>(cols);
+  };
   ValidMask(depth.ptr<float>(0), cols, mask_of(0));
   ValidMask(depth.ptr<float>(1), cols, mask_of(1));
   for (int v = 1; v < rows - 1; ++v) {
