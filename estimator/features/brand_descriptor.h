@@ -73,12 +73,16 @@ class BrandExtractor {
   const cv::Mat& depth() const { return depth_; }
 
  private:
-  /// What the depth test needs of one sample point, half a cache line per pixel of the sample
-  /// cache (the point is recomputed from the pixel and the depth); its patch intensity is kept
-  /// apart, in sample_intensity_.
+  /// What the tests need of one sample point, half a cache line per pixel of the sample cache
+  /// (the point is recomputed from the pixel and the depth).
   struct alignas(32) Sample {
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit normal toward the camera
     float depth_m = 0.0f;  ///< smoothed depth [m]; 0 where the pixel has no normal
+    /// The eq. 4 patch mean minus I_DN (or the pixel, eq. 3) [DN]. Float orders the samples
+    /// exactly as double does: two different means of patches of at most 15 x 15 pixels differ
+    /// by at least 1 / 225^2 DN, more than a float's spacing below 256 (2^-16), so rounding
+    /// never merges or swaps them.
+    float intensity = 0.0f;
   };
 
   /// Computes the cache entry of pixel `index` (row-major) unless this frame already has:
@@ -110,6 +114,10 @@ class BrandExtractor {
   double cos_normal_angle_ = 0.0;
   bool patch_test_ = true;     ///< 9x9 means rather than single pixels
   double dark_noise_dn_ = 0.0; ///< subtracted from the means: I_DN for eq. 4, else 0
+  /// 1 / n for each patch area n (clipped at the border): a patch mean is its sum times this.
+  /// Multiplying instead of dividing moves a mean by a double's ulp at most, far less than
+  /// two different means differ (Sample::intensity), so no comparison changes.
+  std::vector<double> inverse_area_;
   cv::Mat gray_;
   cv::Mat depth_;
   cv::Mat integral_;        ///< CV_32SC1, (rows+1) x (cols+1)
@@ -123,8 +131,6 @@ class BrandExtractor {
   /// a byte each, 64 pixels to a cache line, as every lookup reads one.
   mutable std::vector<Sample> sample_cache_;
   mutable std::vector<std::uint8_t> sample_stamp_;
-  /// Each cached pixel's eq. 4 patch mean minus I_DN (or the pixel, eq. 3) [DN].
-  mutable std::vector<double> sample_intensity_;
   std::uint8_t frame_stamp_ = 0;
   /// DescribeOriented's results of this frame, by pixel index and the angle's bits.
   struct OrientedKey {

@@ -41,7 +41,7 @@ void SelectionConfig::Validate() const {
 
 void BrandConfig::Validate() const {
   RequireOneOf("visual_test", visual_test, {"patch_mean_dark_noise", "patch_mean", "pixel"});
-  RequireInRange("patch_half_size_px", patch_half_size_px, 0, 20);
+  RequireInRange("patch_half_size_px", patch_half_size_px, 0, 7);
   RequireInRange("dark_noise_intensity", dark_noise_intensity, 0.0, 255.0);
   RequireInRange("normal_angle_deg", normal_angle_deg, 0.0, 180.0);
   RequireInRange("depth_smoothing_half_size_px", depth_smoothing_half_size_px, 0, 20);

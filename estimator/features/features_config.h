@@ -122,7 +122,7 @@ struct BrandConfig {
   /// "pixel": eq. 3, the direct intensity comparison of original BRAND as the paper states it;
   /// "patch_mean": eq. 3 on the 9x9 means (BRAND smooths the image before its tests).
   std::string visual_test = "patch_mean_dark_noise";
-  int patch_half_size_px = 4;         ///< 4 gives the paper's 9x9 patches
+  int patch_half_size_px = 4;         ///< 4 gives the paper's 9x9 patches; at most 7
   double dark_noise_intensity = 3.0;  ///< I_DN [DN, 8 bit]; measure it on dark frames (README)
   double normal_angle_deg = 45.0;     ///< depth bit needs n1 . n2 <= cos(this)
   int depth_smoothing_half_size_px = 2;  ///< box smoothing of depth before normals [px]
