@@ -125,11 +125,10 @@ inline bool BrandExtractor::PointAndNormal(int u, int v, Eigen::Vector3d& point,
   return true;
 }
 
-inline void BrandExtractor::ComputeSample(std::size_t index) const {
+inline void BrandExtractor::ComputeSample(std::size_t index, int u, int v) const {
   if (sample_stamp_[index] == frame_stamp_) return;  // a pixel that a describe samples twice
   sample_stamp_[index] = frame_stamp_;
   Sample& sample = sample_cache_[index];
-  const int u = static_cast<int>(index % gray_.cols), v = static_cast<int>(index / gray_.cols);
   sample.intensity = static_cast<float>(PatchIntensity(u, v));
   Eigen::Vector3d point;
   if (PointAndNormal(u, v, point, sample.normal)) {
@@ -264,10 +263,14 @@ BrandResult BrandExtractor::DescribeAt(cv::Point pixel, const double* angle_rad)
     su[i] = std::clamp(u + offsets.du[i], 0, cols - 1);
     sv[i] = std::clamp(v + offsets.dv[i], 0, rows - 1);
     sample_index[i] = static_cast<std::uint32_t>(sv[i] * cols + su[i]);
-    missing[missing_count] = sample_index[i];
+    missing[missing_count] = static_cast<std::uint32_t>(i);
     missing_count += sample_stamp_[sample_index[i]] != frame_stamp_;
   }
-  for (int k = 0; k < missing_count; ++k) ComputeSample(missing[k]);
+  // By sample, so that the pixel's column and row need no division of its index.
+  for (int k = 0; k < missing_count; ++k) {
+    const std::uint32_t i = missing[k];
+    ComputeSample(sample_index[i], su[i], sv[i]);
+  }
   PairTests(sample_index.data(), su.data(), sv.data(), out);
   return out;
 }

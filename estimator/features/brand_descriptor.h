@@ -85,10 +85,10 @@ class BrandExtractor {
     float intensity = 0.0f;
   };
 
-  /// Computes the cache entry of pixel `index` (row-major) unless this frame already has:
-  /// samples are computed on their first use in a frame, as guided matching describes many
-  /// candidates a pixel or two apart, whose patterns land on the same pixels.
-  void ComputeSample(std::size_t index) const;
+  /// Computes the cache entry of pixel (u, v), row-major index `index`, unless this frame
+  /// already has: samples are computed on their first use in a frame, as guided matching
+  /// describes many candidates a pixel or two apart, whose patterns land on the same pixels.
+  void ComputeSample(std::size_t index, int u, int v) const;
   double PatchIntensity(int u, int v) const;
   bool PointAndNormal(int u, int v, Eigen::Vector3d& point, Eigen::Vector3d& normal) const;
   double Orientation(int u, int v, double scale, double keypoint_depth_m) const;
