@@ -241,8 +241,32 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
   };
   const int hu = half_extent(0), hv = half_extent(1);
   const Eigen::Vector2d centre = query.center_px.array().round();
-  for (int dv = -hv; dv <= hv; dv += step) {
-    for (int du = -hu; du <= hu; du += step) consider(centre + Eigen::Vector2d(du, dv));
+  const auto grid = [&](int spacing) {
+    const int su = hu / spacing * spacing, sv = hv / spacing * spacing;
+    for (int dv = -sv; dv <= sv; dv += spacing) {
+      for (int du = -su; du <= su; du += spacing) consider(centre + Eigen::Vector2d(du, dv));
+    }
+  };
+  if (by_descriptor && mc.search_coarse_to_fine && std::max(hu, hv) > 2 * step) {
+    // A wide window is first described at twice the step; then the step grid around the best
+    // pixel and around the best one beyond search_exclusion_px from it, the runner-up that the
+    // distinctness test compares with.
+    grid(2 * step);
+    if (candidates.empty()) return std::nullopt;
+    const Eigen::Vector2d first = candidates[best_of()].uv;
+    const std::optional<Eigen::Vector2d> second = BestAwayFrom(first);
+    const auto ring = [&](const Eigen::Vector2d& around) {
+      for (int dv = -step; dv <= step; dv += step) {
+        for (int du = -step; du <= step; du += step) {
+          const Eigen::Vector2d uv = around + Eigen::Vector2d(du, dv);
+          if ((du != 0 || dv != 0) && !Considered(uv)) consider(uv);
+        }
+      }
+    };
+    ring(first);
+    if (second) ring(*second);
+  } else {
+    grid(step);
   }
   if (candidates.empty()) return std::nullopt;
   const std::size_t grid_count = candidates.size();
@@ -265,6 +289,25 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
   Describe(by_descriptor ? best.brand : brand_.DescribeOriented(best.uv, query.angle_rad), match);
   if (spread) match.match_spread_px2 = CandidateSpread(best, margin);
   return match;
+}
+
+std::optional<Eigen::Vector2d> FeatureExtractor::BestAwayFrom(const Eigen::Vector2d& uv) const {
+  const double exclusion2 = config_.match.search_exclusion_px * config_.match.search_exclusion_px;
+  const SearchCandidate* best = nullptr;
+  for (const SearchCandidate& c : search_candidates_) {
+    if ((c.uv - uv).squaredNorm() > exclusion2 && (best == nullptr || c.cost < best->cost)) {
+      best = &c;
+    }
+  }
+  if (best == nullptr) return std::nullopt;
+  return best->uv;
+}
+
+bool FeatureExtractor::Considered(const Eigen::Vector2d& uv) const {
+  for (const SearchCandidate& c : search_candidates_) {
+    if (c.uv == uv) return true;
+  }
+  return false;
 }
 
 bool FeatureExtractor::Distinct(const SearchCandidate& best, std::size_t grid_count) const {

@@ -95,6 +95,11 @@ class FeatureExtractor : public FeatureSearch {
   /// The ratio test: `best` beats every one of the first `grid_count` candidates (the search
   /// grid's) farther than search_exclusion_px from it by search_ratio.
   bool Distinct(const SearchCandidate& best, std::size_t grid_count) const;
+  /// The pixel of the cheapest candidate farther than search_exclusion_px from `uv` (the
+  /// first of equals), if any.
+  std::optional<Eigen::Vector2d> BestAwayFrom(const Eigen::Vector2d& uv) const;
+  /// Whether a candidate at `uv` was already considered.
+  bool Considered(const Eigen::Vector2d& uv) const;
   /// Feature::match_spread_px2 of `best` among the search's candidates, whose cost excess
   /// weighs them with a Gaussian of sigma `margin` [cost units].
   Eigen::Matrix2d CandidateSpread(const SearchCandidate& best, double margin) const;
