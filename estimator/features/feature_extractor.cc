@@ -247,7 +247,7 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
       for (int du = -su; du <= su; du += spacing) consider(centre + Eigen::Vector2d(du, dv));
     }
   };
-  if (by_descriptor && mc.search_coarse_to_fine && std::max(hu, hv) > 2 * step) {
+  if (by_descriptor && std::max(hu, hv) > mc.search_coarse_beyond_px) {
     // A wide window is first described at twice the step; then the step grid around the best
     // pixel and around the best one beyond search_exclusion_px from it, the runner-up that the
     // distinctness test compares with.

@@ -63,6 +63,7 @@ double BrandConfig::PatternScale(double depth_m) const {
 
 void MatchConfig::Validate() const {
   RequireInRange("search_grid_step_px", search_grid_step_px, 1, 8);
+  RequireAtLeast("search_coarse_beyond_px", search_coarse_beyond_px, 0);
   RequireInRange("search_ratio", search_ratio, 0.01, 1.0);
   RequireAtLeast("search_exclusion_px", search_exclusion_px, 0.0);
   RequireInRange("search_min_bits", search_min_bits, 0, 256);

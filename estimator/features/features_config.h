@@ -169,12 +169,13 @@ struct MatchConfig {
   /// Guided matching (feature_search.h) describes the window's pixels on a grid of this step,
   /// then the 1-px neighbours of the best one [px]. 1 describes every pixel.
   int search_grid_step_px = 2;
-  /// A descriptor search whose window reaches beyond twice the step from its centre describes
-  /// it first at twice the step, then the step grid around the best pixel and around the best
-  /// one farther than search_exclusion_px from it (the ratio test's runner-up), then the 1-px
-  /// neighbours: about half the describes of a wide window. false: the whole window at the
-  /// step.
-  bool search_coarse_to_fine = true;
+  /// A descriptor search whose window reaches farther than this from its centre [px] (along u
+  /// or v) describes it first at twice the step, then the step grid around the best pixel and
+  /// around the best one farther than search_exclusion_px from it (the ratio test's runner-up),
+  /// then the 1-px neighbours: about half the describes of a wide window. Hand-held motion gives
+  /// windows of up to 40 x 16 px; a flight's are mostly 8 x 8 px, which the whole step grid
+  /// keeps (README "Guided matching"). search_max_radius_px or more: never.
+  int search_coarse_beyond_px = 8;
   /// A guided match must beat every grid pixel farther than search_exclusion_px from it by this
   /// ratio of distances (best < ratio * runner-up); 1 turns the test off.
   double search_ratio = 0.8;
@@ -202,7 +203,7 @@ struct MatchConfig {
   template <class Archive>
   void Serialize(Archive& a) {
     a.Field("search_grid_step_px", search_grid_step_px);
-    a.Field("search_coarse_to_fine", search_coarse_to_fine);
+    a.Field("search_coarse_beyond_px", search_coarse_beyond_px);
     a.Field("search_ratio", search_ratio);
     a.Field("search_exclusion_px", search_exclusion_px);
     a.Field("search_min_bits", search_min_bits);

@@ -146,7 +146,7 @@ TEST(GuidedSearchTest, ACoarseToFineSearchOfAWideWindowFindsWhatTheWholeGridFind
   const RgbdFrame a = testing::RenderSynthetic(world, X_a);
   const RgbdFrame b = testing::RenderSynthetic(world, X_b);
   FeaturesConfig whole_config;
-  whole_config.match.search_coarse_to_fine = false;
+  whole_config.match.search_coarse_beyond_px = 1000;
   FeatureExtractor coarse(FeaturesConfig{}), whole(whole_config);
   const FeatureList tracked = coarse.Extract(a);
   coarse.Extract(b);

@@ -63,6 +63,8 @@ INSTANTIATE_TEST_SUITE_P(
                        "bad.yaml:4: estimator.features.depth.fill_min_neighbours: must be in [1, 8], got 0"},
         ValidationCase{"estimator:\n  features:\n    match:\n      template_noise_factor: -1\n",
                        "bad.yaml:4: estimator.features.match.template_noise_factor: must be >= 0, got -1"},
+        ValidationCase{"estimator:\n  features:\n    match:\n      search_coarse_beyond_px: -1\n",
+                       "bad.yaml:4: estimator.features.match.search_coarse_beyond_px: must be >= 0, got -1"},
         ValidationCase{"estimator:\n  features:\n    depth:\n      keypoint_depth: nearest\n",
                        "bad.yaml:4: estimator.features.depth.keypoint_depth: must be one of {pixel, foreground}, got 'nearest'"},
         ValidationCase{"estimator:\n  features:\n    depth:\n      keypoint_depth_radius_px: 8\n",
