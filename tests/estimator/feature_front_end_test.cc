@@ -102,15 +102,24 @@ SearchQuery QueryAround(const Feature& tracked, const Eigen::Vector2d& predicted
   return query;
 }
 
-TEST(GuidedSearchTest, FindsTrackedFeaturesNextFrameFromAnOffsetPrediction) {
+// Two frames of the lit synthetic scene, the camera 4.5 cm and a little yaw apart.
+struct FramePair {
+  Eigen::Isometry3d X_a, X_b;
+  RgbdFrame a, b;
+};
+FramePair LitFramePair() {
   testing::SyntheticWorld world;
   world.light = 1.0;
-  const Eigen::Isometry3d X_a =
-      testing::LookPose({0.35, 0.1, 1.0}, Eigen::Vector3d(-0.12, 1.0, -0.3), 0.0);
-  const Eigen::Isometry3d X_b =
-      testing::LookPose({0.39, 0.12, 1.01}, Eigen::Vector3d(-0.14, 1.0, -0.29), 0.01);
-  const RgbdFrame a = testing::RenderSynthetic(world, X_a);
-  const RgbdFrame b = testing::RenderSynthetic(world, X_b);
+  FramePair pair;
+  pair.X_a = testing::LookPose({0.35, 0.1, 1.0}, Eigen::Vector3d(-0.12, 1.0, -0.3), 0.0);
+  pair.X_b = testing::LookPose({0.39, 0.12, 1.01}, Eigen::Vector3d(-0.14, 1.0, -0.29), 0.01);
+  pair.a = testing::RenderSynthetic(world, pair.X_a);
+  pair.b = testing::RenderSynthetic(world, pair.X_b);
+  return pair;
+}
+
+TEST(GuidedSearchTest, FindsTrackedFeaturesNextFrameFromAnOffsetPrediction) {
+  const auto [X_a, X_b, a, b] = LitFramePair();
   FeatureExtractor extractor(FeaturesConfig{});
   const FeatureList tracked = extractor.Extract(a);
   extractor.Extract(b);  // the frame the searches run in
@@ -137,14 +146,7 @@ TEST(GuidedSearchTest, FindsTrackedFeaturesNextFrameFromAnOffsetPrediction) {
 // way, all at the same pixel, 82 within 1.5 px of the truth; without the step grid around the
 // two best coarse pixels, 63 at the same pixel.
 TEST(GuidedSearchTest, ACoarseToFineSearchOfAWideWindowFindsWhatTheWholeGridFinds) {
-  testing::SyntheticWorld world;
-  world.light = 1.0;
-  const Eigen::Isometry3d X_a =
-      testing::LookPose({0.35, 0.1, 1.0}, Eigen::Vector3d(-0.12, 1.0, -0.3), 0.0);
-  const Eigen::Isometry3d X_b =
-      testing::LookPose({0.39, 0.12, 1.01}, Eigen::Vector3d(-0.14, 1.0, -0.29), 0.01);
-  const RgbdFrame a = testing::RenderSynthetic(world, X_a);
-  const RgbdFrame b = testing::RenderSynthetic(world, X_b);
+  const auto [X_a, X_b, a, b] = LitFramePair();
   FeaturesConfig whole_config;
   whole_config.match.search_coarse_beyond_px = 1000;
   FeatureExtractor coarse(FeaturesConfig{}), whole(whole_config);
