@@ -93,7 +93,8 @@ class FeatureExtractor : public FeatureSearch {
   /// The D435's sigma_z at a pixel's depth [m]; 0 where the pixel has no depth.
   double DepthSigmaAt(const Eigen::Vector2d& uv_px) const;
   /// The ratio test: `best` beats every one of the first `grid_count` candidates (the search
-  /// grid's) farther than search_exclusion_px from it by search_ratio.
+  /// grid's; coarse to fine, the coarse grid's and its two rings') farther than
+  /// search_exclusion_px from it by search_ratio.
   bool Distinct(const SearchCandidate& best, std::size_t grid_count) const;
   /// The pixel of the cheapest candidate farther than search_exclusion_px from `uv` (the
   /// first of equals), if any.
