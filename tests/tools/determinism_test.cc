@@ -128,9 +128,10 @@ TEST_F(DeterminismTest, AnotherSeedChangesTheNoiseNotTheStructure) {
     EXPECT_EQ(rows_1[0], rows_2[0]) << name << ": header";
     // frames.csv holds the estimator's frame stamps, which carry the seed's stamp jitter
     // (under 1 ms): they agree to the millisecond.
-    const auto stamp = [&name](const std::string& row) {
+    const bool to_the_ms = name == "frames.csv";
+    const auto stamp = [to_the_ms](const std::string& row) {
       const std::string field = FirstField(row);
-      return name == "frames.csv" ? field.substr(0, field.find('.') + 4) : field;
+      return to_the_ms ? field.substr(0, field.find('.') + 4) : field;
     };
     for (std::size_t i = 1; i < rows_1.size(); ++i) {
       ASSERT_EQ(stamp(rows_1[i]), stamp(rows_2[i])) << name << " row " << i;
