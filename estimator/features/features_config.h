@@ -173,8 +173,8 @@ struct MatchConfig {
   /// or v) describes it first at twice the step, then the step grid around the best pixel and
   /// around the best one farther than search_exclusion_px from it (the ratio test's runner-up),
   /// then the 1-px neighbours: about half the describes of a wide window. Hand-held motion gives
-  /// windows of up to 40 x 16 px; a flight's are mostly 8 x 8 px, which the whole step grid
-  /// keeps (README "Guided matching"). search_max_radius_px or more: never.
+  /// windows that reach up to 20 px along u; most of a flight's reach 4 px and keep the whole
+  /// step grid (README "Guided matching"). search_max_radius_px or more: never.
   int search_coarse_beyond_px = 8;
   /// A guided match must beat every grid pixel farther than search_exclusion_px from it by this
   /// ratio of distances (best < ratio * runner-up); 1 turns the test off.
