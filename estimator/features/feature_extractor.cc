@@ -254,7 +254,10 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
     grid(2 * step);
     if (candidates.empty()) return std::nullopt;
     const Eigen::Vector2d first = candidates[best_of()].uv;
-    const std::optional<Eigen::Vector2d> second = BestAwayFrom(first);
+    // The runner-up's pixel by value: the rings below add candidates, which may move them.
+    const SearchCandidate* runner_up = RunnerUp(first, candidates.size());
+    const std::optional<Eigen::Vector2d> second =
+        runner_up ? std::make_optional(runner_up->uv) : std::nullopt;
     const auto ring = [&](const Eigen::Vector2d& around) {
       for (int dv = -step; dv <= step; dv += step) {
         for (int du = -step; du <= step; du += step) {
@@ -291,16 +294,18 @@ std::optional<Feature> FeatureExtractor::Search(const SearchQuery& query) {
   return match;
 }
 
-std::optional<Eigen::Vector2d> FeatureExtractor::BestAwayFrom(const Eigen::Vector2d& uv) const {
+const FeatureExtractor::SearchCandidate* FeatureExtractor::RunnerUp(
+    const Eigen::Vector2d& uv, std::size_t count) const {
   const double exclusion2 = config_.match.search_exclusion_px * config_.match.search_exclusion_px;
-  const SearchCandidate* best = nullptr;
-  for (const SearchCandidate& c : search_candidates_) {
-    if ((c.uv - uv).squaredNorm() > exclusion2 && (best == nullptr || c.cost < best->cost)) {
-      best = &c;
+  const SearchCandidate* runner_up = nullptr;
+  for (std::size_t k = 0; k < count; ++k) {
+    const SearchCandidate& c = search_candidates_[k];
+    if ((c.uv - uv).squaredNorm() > exclusion2 &&
+        (runner_up == nullptr || c.cost < runner_up->cost)) {
+      runner_up = &c;
     }
   }
-  if (best == nullptr) return std::nullopt;
-  return best->uv;
+  return runner_up;
 }
 
 bool FeatureExtractor::Considered(const Eigen::Vector2d& uv) const {
@@ -311,14 +316,9 @@ bool FeatureExtractor::Considered(const Eigen::Vector2d& uv) const {
 }
 
 bool FeatureExtractor::Distinct(const SearchCandidate& best, std::size_t grid_count) const {
-  const MatchConfig& mc = config_.match;
-  const double exclusion2 = mc.search_exclusion_px * mc.search_exclusion_px;
-  double runner_up = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < grid_count; ++k) {
-    const SearchCandidate& c = search_candidates_[k];
-    if ((c.uv - best.uv).squaredNorm() > exclusion2) runner_up = std::min(runner_up, c.cost);
-  }
-  return !std::isfinite(runner_up) || best.cost < mc.search_ratio * runner_up;
+  const SearchCandidate* runner_up = RunnerUp(best.uv, grid_count);
+  return runner_up == nullptr || !std::isfinite(runner_up->cost) ||
+         best.cost < config_.match.search_ratio * runner_up->cost;
 }
 
 Eigen::Matrix2d FeatureExtractor::CandidateSpread(const SearchCandidate& best,

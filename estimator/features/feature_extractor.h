@@ -96,9 +96,9 @@ class FeatureExtractor : public FeatureSearch {
   /// grid's; coarse to fine, the coarse grid's and its two rings') farther than
   /// search_exclusion_px from it by search_ratio.
   bool Distinct(const SearchCandidate& best, std::size_t grid_count) const;
-  /// The pixel of the cheapest candidate farther than search_exclusion_px from `uv` (the
-  /// first of equals), if any.
-  std::optional<Eigen::Vector2d> BestAwayFrom(const Eigen::Vector2d& uv) const;
+  /// The cheapest of the first `count` candidates farther than search_exclusion_px from `uv`
+  /// (the first of equals), or null: the ratio test's runner-up.
+  const SearchCandidate* RunnerUp(const Eigen::Vector2d& uv, std::size_t count) const;
   /// Whether a candidate at `uv` was already considered.
   bool Considered(const Eigen::Vector2d& uv) const;
   /// Feature::match_spread_px2 of `best` among the search's candidates, whose cost excess
