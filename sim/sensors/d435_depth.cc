@@ -169,10 +169,22 @@ cv::Mat D435DepthModel::NoiseField(cv::Size size, RandomStream& stream, cv::Mat&
 
 namespace {
 
+/// A pixel of a row with an artefact to draw for.
+struct FlaggedPixel {
+  int column;
+  bool discontinuity;  ///< else grazing
+};
+
 /// Buffers reused from frame to frame (one set per thread): fresh multi-megabyte allocations
 /// cost a page fault per 4 KiB, more than the model itself.
 struct Scratch {
-  cv::Mat white, smooth, near_depth, far_depth, no_return_as_far, fate;
+  cv::Mat white, smooth, fate;
+  /// Per column of a row: the nearest and farthest return of its three rows, then of the 3x3
+  /// neighbourhood.
+  std::vector<float> column_near, column_far, near_row, far_row;
+  std::vector<FlaggedPixel> flagged;  ///< the pixels of a row that draw for an artefact
+  std::vector<double> uniforms;       ///< their draws
+  std::vector<float> covered_from;  ///< OcclusionRow's running minimum
   std::vector<double> xs, ys;
   std::vector<float> xs_f;
   std::vector<float> view_a;  ///< per column: u + 1/2 of the left imager for a point at infinity
@@ -206,19 +218,48 @@ inline NormalAndRay<T> SurfaceNormalAndRay(const float* z_up, const float* z_row
           (n_x * n_x + n_y * n_y + n_z * n_z) * (xc * xc + yc * yc + T(1))};
 }
 
-/// Step 2's test for the inner pixels 1 .. n-2 of one row, branch-free so that it vectorises:
-/// out[c] > 0 when the angle between normal and ray exceeds the start angle, compared as
-/// squares (cos^2 start |n|^2 |ray|^2 - (n . ray)^2) so that no square root is needed. In
-/// float, four or eight pixels an instruction: its 1e-7 relative error moves the start angle
-/// by less than 1e-5 deg. Pixels with a neighbour that has no return get a meaningless value;
-/// the caller checks them.
+/// Step 2 for the inner pixels 1 .. n-2 of one row, branch-free so that it vectorises:
+/// out[c] = (cos(angle) / cos(start))^2 for the angle between normal and ray, computed as
+/// (n . ray)^2 / (cos^2 start |n|^2 |ray|^2) so that no square root is needed. Below 1 the
+/// angle exceeds the start angle, and the pixel is a hole when 1 - u exceeds its square root
+/// (u the pixel's uniform). In float, four or eight pixels an instruction: its 1e-7 relative
+/// error moves the start angle by less than 1e-5 deg. A degenerate normal gives NaN (never
+/// below 1). Pixels with a neighbour that has no return get a meaningless value; the caller
+/// checks them.
 DVE_VECTOR_CLONES
 void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const float* xs,
                 float yu, float yc, float yd, float cos_start_sq, int n, float* out) {
   for (int c = 1; c + 1 < n; ++c) {
     const NormalAndRay<float> nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
-    out[c] = cos_start_sq * nr.norms_sq - nr.dot * nr.dot;
+    out[c] = nr.dot * nr.dot / (cos_start_sq * nr.norms_sq);
   }
+}
+
+/// GrazingRow's value for pixels that are never grazing (the border, rows without neighbours).
+constexpr float kNotGrazing = std::numeric_limits<float>::infinity();
+
+/// The nearest and farthest return in each pixel's 3x3 neighbourhood within the image, for one
+/// row (`z_up`, `z_down`: the rows above and below, the row itself at the image's border).
+/// Pixels with no return are left out: infinitely far for the nearest (the largest float), 0
+/// for the farthest. `column_near`, `column_far`: scratch of n floats each.
+DVE_VECTOR_CLONES
+void NeighbourhoodRangeRow(const float* z_up, const float* z_row, const float* z_down, int n,
+                           float* column_near, float* column_far, float* near, float* far) {
+  constexpr float kNoReturn = std::numeric_limits<float>::max();
+  const auto or_far = [](float z) { return z > 0.0f ? z : kNoReturn; };
+  for (int c = 0; c < n; ++c) {
+    column_far[c] = std::max(std::max(z_up[c], z_row[c]), z_down[c]);
+    column_near[c] = std::min(std::min(or_far(z_up[c]), or_far(z_row[c])), or_far(z_down[c]));
+  }
+  for (int c = 1; c + 1 < n; ++c) {
+    far[c] = std::max(std::max(column_far[c - 1], column_far[c]), column_far[c + 1]);
+    near[c] = std::min(std::min(column_near[c - 1], column_near[c]), column_near[c + 1]);
+  }
+  const int last = n - 1, before_last = std::max(n - 2, 0), second = std::min(1, last);
+  far[0] = std::max(column_far[0], column_far[second]);
+  near[0] = std::min(column_near[0], column_near[second]);
+  far[last] = std::max(column_far[before_last], column_far[last]);
+  near[last] = std::min(column_near[before_last], column_near[last]);
 }
 
 /// The first index >= c below n whose flag is set, else n. Skips eight clear flags at a time:
@@ -289,7 +330,7 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
   // A loop of its own: with these loads in the loop above, GCC 12 vectorises neither.
   for (int c = 0; c < n; ++c) {
     const bool edge = far[c] - near[c] > jump * near[c];
-    artefact[c] = static_cast<std::uint8_t>((z[c] > 0.0f) & (edge | (grazing[c] > 0.0f)));
+    artefact[c] = static_cast<std::uint8_t>((z[c] > 0.0f) & (edge | (grazing[c] < 1.0f)));
   }
 }
 
@@ -302,11 +343,12 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
 /// covered_from - `reach` (normalised, a quarter pixel): with that margin, neighbours on one
 /// plane, a pixel apart, never cover each other unless the right imager sees the plane beyond
 /// 75 deg from its ray, where grazing holes take most of it.
-/// Sets fate and output of the hidden pixels with a return. The left imager's own occlusion (the registration hole) lies inside this shadow:
+/// `right_x`, `covered_from`: scratch of n floats each. Sets fate and output of the hidden
+/// pixels with a return. The left imager's own occlusion (the registration hole) lies inside this shadow:
 /// its shift c is smaller than c - B in magnitude, in the same direction.
 DVE_VECTOR_CLONES
 void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
-                  float* right_x, float* out, std::uint8_t* fate) {
+                  float* right_x, float* covered_from, float* out, std::uint8_t* fate) {
   for (int c = 0; c < n; ++c) {
     // No return: +infinity, so that it never covers anything. The division is done for every
     // pixel and its result selected, so that the loop vectorises.
@@ -314,31 +356,32 @@ void OcclusionRow(const float* z, const float* xs, float shift, float reach, int
     right_x[c] = z[c] > 0.0f ? seen_at : std::numeric_limits<float>::infinity();
   }
   constexpr float kNever = std::numeric_limits<float>::infinity();
-  const auto hide = [&](int c, float covered_from) {
-    const float x = right_x[c];
-    if (x > covered_from - reach && x != kNever) {
-      out[c] = 0.0f;
-      fate[c] = std::uint8_t(DepthPixelFate::kOcclusionShadow);
-    }
-  };
   // The smallest x right of each pixel, in blocks of four from the right: within a block the
   // running minimum does not wait for the blocks to its right, so that only one min per block
   // is a serial dependency (the scan is otherwise a chain of n dependent mins).
-  float covered_from = kNever;
+  float running = kNever;
   int c = n - 1;
   for (; c >= 3; c -= 4) {
-    const float x3 = right_x[c], x2 = right_x[c - 1], x1 = right_x[c - 2], x0 = right_x[c - 3];
+    const float x3 = right_x[c], x2 = right_x[c - 1], x1 = right_x[c - 2];
     const float m2 = x3, m1 = std::min(m2, x2), m0 = std::min(m1, x1);
-    const float block_min = std::min(m0, x0);
-    hide(c, covered_from);
-    hide(c - 1, std::min(covered_from, m2));
-    hide(c - 2, std::min(covered_from, m1));
-    hide(c - 3, std::min(covered_from, m0));
-    covered_from = std::min(covered_from, block_min);
+    covered_from[c] = running;
+    covered_from[c - 1] = std::min(running, m2);
+    covered_from[c - 2] = std::min(running, m1);
+    covered_from[c - 3] = std::min(running, m0);
+    running = std::min(running, std::min(m0, right_x[c - 3]));
   }
   for (; c >= 0; --c) {
-    hide(c, covered_from);
-    covered_from = std::min(covered_from, right_x[c]);
+    covered_from[c] = running;
+    running = std::min(running, right_x[c]);
+  }
+  // Hidden pixels get depth 0 and their fate, selected without branches (two loops: GCC 12
+  // vectorises neither with both stores in one).
+  const auto hidden = [&](int c) {
+    return (right_x[c] > covered_from[c] - reach) & (right_x[c] != kNever);
+  };
+  for (c = 0; c < n; ++c) out[c] = hidden(c) ? 0.0f : out[c];
+  for (c = 0; c < n; ++c) {
+    fate[c] = hidden(c) ? std::uint8_t(DepthPixelFate::kOcclusionShadow) : fate[c];
   }
 }
 
@@ -374,19 +417,6 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   }
   thread_local Scratch scratch;
   const cv::Mat noise = NoiseField(true_depth.size(), stream, scratch.white, scratch.smooth);
-  // Nearest and farthest valid depth of each 3x3 neighbourhood (pixels with no return left
-  // out: they count as infinitely far for the nearest and as 0 for the farthest).
-  cv::Mat& far_depth = scratch.far_depth;
-  cv::Mat& near_depth = scratch.near_depth;
-  cv::dilate(true_depth, far_depth, cv::Mat());
-  scratch.no_return_as_far.create(true_depth.size(), CV_32FC1);
-  for (int r = 0; r < rows; ++r) {
-    const float* z = true_depth.ptr<float>(r);
-    float* z_or_far = scratch.no_return_as_far.ptr<float>(r);
-    for (int c = 0; c < cols; ++c) z_or_far[c] = z[c] > 0.0f ? z[c] : std::numeric_limits<float>::max();
-  }
-  cv::erode(scratch.no_return_as_far, near_depth, cv::Mat());
-
   out.create(true_depth.size(), CV_32FC1);  // every pixel is written below
   // The fates are needed whether or not the caller wants them: without a caller's buffer, a
   // scratch one (a fresh 300 kB image a frame costs page faults).
@@ -408,6 +438,13 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   for (int c = 0; c < cols; ++c) scratch.view_a[c] = static_cast<float>(f_depth * xs[c] + depth_cx + 0.5);
   scratch.zero_row.assign(cols, 0.0f);
   scratch.right_x.resize(cols);
+  scratch.covered_from.resize(cols);
+  for (std::vector<float>* row :
+       {&scratch.column_near, &scratch.column_far, &scratch.near_row, &scratch.far_row}) {
+    row->resize(cols);
+  }
+  scratch.flagged.resize(cols);
+  scratch.uniforms.resize(cols);
 
   // Configuration in locals: the compiler cannot keep members in registers across the byte
   // stores below.
@@ -440,6 +477,8 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
 
   scratch.artefact_row.resize(cols);
   std::uint8_t* const artefact_row = scratch.artefact_row.data();
+  FlaggedPixel* const flagged = scratch.flagged.data();
+  double* const uniforms = scratch.uniforms.data();
   const double c_off = config_.color_offset_m;
   Validity validity{left_band,
                     false,
@@ -458,8 +497,10 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     const float* z_row = true_depth.ptr<float>(r);
     const float* z_up = true_depth.ptr<float>(std::max(r - 1, 0));
     const float* z_down = true_depth.ptr<float>(std::min(r + 1, rows - 1));
-    const float* near_row = near_depth.ptr<float>(r);
-    const float* far_row = far_depth.ptr<float>(r);
+    float* const near_row = scratch.near_row.data();
+    float* const far_row = scratch.far_row.data();
+    NeighbourhoodRangeRow(z_up, z_row, z_down, cols, scratch.column_near.data(),
+                          scratch.column_far.data(), near_row, far_row);
     const float* n_row = noise.ptr<float>(r);
     float* o_row = out.ptr<float>(r);
     std::uint8_t* f_row = fate.ptr<std::uint8_t>(r);
@@ -476,38 +517,43 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
       GrazingRow(z_up, z_row, z_down, scratch.xs_f.data(), static_cast<float>(yu),
                  static_cast<float>(yc), static_cast<float>(yd),
                  static_cast<float>(cos_start_sq), cols, grazing_row);
-      grazing_row[0] = grazing_row[cols - 1] = -1.0f;
+      grazing_row[0] = grazing_row[cols - 1] = kNotGrazing;
     } else {
-      std::fill(grazing_row, grazing_row + cols, -1.0f);
+      std::fill(grazing_row, grazing_row + cols, kNotGrazing);
     }
     ValidRow(validity, scratch.view_a.data(), z_row, measured_row, near_row, far_row, grazing_row,
              cols, o_row, f_row, artefact_row);
-    // The few pixels with an artefact, in raster order (the order of the uniform draws).
+    // The pixels with an artefact that draw a uniform, in raster order (the order of the
+    // draws): discontinuities, and grazing pixels whose four neighbours have a return (border
+    // pixels never are grazing). The draws then run back to back.
+    int count = 0;
     for (int c = NextFlagged(artefact_row, 0, cols); c < cols;
          c = NextFlagged(artefact_row, c + 1, cols)) {
+      const double z_near = near_row[c], z_far = far_row[c];
+      const bool discontinuity = z_far - z_near > jump * z_near;
+      const bool grazing = !discontinuity && z_row[c - 1] > 0.0f && z_row[c + 1] > 0.0f &&
+                           z_up[c] > 0.0f && z_down[c] > 0.0f;
+      flagged[count] = {c, discontinuity};
+      count += discontinuity || grazing;
+    }
+    for (int i = 0; i < count; ++i) uniforms[i] = uniform();
+    for (int i = 0; i < count; ++i) {
+      const int c = flagged[i].column;
+      const double u = uniforms[i];
       double z = z_row[c];
       DepthPixelFate outcome = DepthPixelFate::kValid;
-      const double z_near = near_row[c], z_far = far_row[c];
-      if (z_far - z_near > jump * z_near) {
+      if (flagged[i].discontinuity) {
         // 1. Discontinuity.
-        const double u = uniform();
         if (u < p_drop) {
           outcome = DepthPixelFate::kEdgeDropout;
         } else if (u < p_drop + p_fly) {
+          const double z_near = near_row[c], z_far = far_row[c];
           outcome = DepthPixelFate::kFlyingPixel;
           z = z_near + (u - p_drop) / p_fly * (z_far - z_near);
         }
-      } else if (z_row[c - 1] > 0.0f && z_row[c + 1] > 0.0f && z_up[c] > 0.0f &&
-                 z_down[c] > 0.0f) {
-        // 2. Grazing angle (GrazingRow put this pixel beyond the start; border pixels never
-        // are): a hole when u < 1 - cos(angle) / cos(start), i.e. |n . ray| < (1 - u)
-        // cos(start) |n| |ray|, compared as squares.
-        const NormalAndRay<double> nr =
-            SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
-        const double keep = 1.0 - uniform();
-        if (nr.dot * nr.dot < keep * keep * cos_start_sq * nr.norms_sq) {
-          outcome = DepthPixelFate::kGrazingHole;
-        }
+      } else if (const double keep = 1.0 - u; grazing_row[c] < keep * keep) {
+        // 2. Grazing angle: a hole when u < 1 - cos(angle) / cos(start) (GrazingRow).
+        outcome = DepthPixelFate::kGrazingHole;
       }
       if (outcome == DepthPixelFate::kValid) continue;  // ValidRow's result stands
       // 3. and 5. Noise and quantisation: ValidRow's, again for a flying pixel.
@@ -527,7 +573,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     }
     if (occlusion) {
       OcclusionRow(z_row, scratch.xs_f.data(), shift, occlusion_reach, cols,
-                   scratch.right_x.data(), o_row, f_row);
+                   scratch.right_x.data(), scratch.covered_from.data(), o_row, f_row);
     }
   }
 }
