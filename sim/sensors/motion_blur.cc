@@ -104,7 +104,9 @@ struct PathIntegral {
   /// Adds `line`'s integral from s0 to s1 [px] (negative when s1 < s0): with
   /// P(s) = knot[i] + f pixel[i] the integral from the image's edge, P(s1) - P(s0).
   void AddRun(const LineSums& sums, const Lanes* line, float s0, float s1) {
-    const LinePosition a = At(s0, sums.length), b = At(s1, sums.length);
+    AddRun(sums, line, At(s0, sums.length), At(s1, sums.length));
+  }
+  void AddRun(const LineSums& sums, const Lanes* line, LinePosition a, LinePosition b) {
     whole += sums.Knot(line, b.i) - sums.Knot(line, a.i);
     part += b.f * sums.Pixel(line, b.i) - a.f * sums.Pixel(line, a.i);
   }
@@ -125,6 +127,55 @@ struct RowPaths {
   const float* inv_d_along;       ///< 1 / d_along, 0 when |d_along| < kExactLengthPx (narrow)
   const float* vertical;          ///< 1 where the major axis is the columns, else 0
 };
+
+/// One row's paths that are wide and stay on one line (most of them), with that line and the
+/// path's two ends as MeanAlongPath finds them (At), computed for the whole row at once so that
+/// it vectorises. single[c] = 0 for the other paths.
+struct SingleRuns {
+  const std::int32_t* single;
+  const std::int32_t* line;
+  const std::int32_t* start_i;
+  const float* start_f;
+  const std::int32_t* end_i;
+  const float* end_f;
+};
+
+DVE_VECTOR_CLONES
+void FillSingleRunsLoop(const float* __restrict along, const float* __restrict across,
+                        const float* __restrict d_along, const float* __restrict d_across,
+                        const float* __restrict inv_d_along, const float* __restrict vertical,
+                        int cols, int rows, std::int32_t* __restrict single,
+                        std::int32_t* __restrict line, std::int32_t* __restrict start_i,
+                        float* __restrict start_f, std::int32_t* __restrict end_i,
+                        float* __restrict end_f) {
+  for (int c = 0; c < cols; ++c) {
+    const bool columns = vertical[c] != 0.0f;
+    const int length = columns ? rows : cols;
+    const int last_line = columns ? cols - 1 : rows - 1;
+    const int first = std::clamp(static_cast<int>(across[c] + 0.5f), 0, last_line);
+    const int last = std::clamp(static_cast<int>((across[c] + d_across[c]) + 0.5f), 0, last_line);
+    single[c] = (first == last) & (inv_d_along[c] != 0.0f);
+    line[c] = first;
+    // At(s0) and At(s0 + ds), written out.
+    const float x0 = along[c] + 0.5f, x1 = (along[c] + d_along[c]) + 0.5f;
+    const int i0 = std::clamp(static_cast<int>(x0), 0, length - 1);
+    const int i1 = std::clamp(static_cast<int>(x1), 0, length - 1);
+    start_i[c] = i0, start_f[c] = x0 - static_cast<float>(i0);
+    end_i[c] = i1, end_f[c] = x1 - static_cast<float>(i1);
+  }
+}
+
+/// SingleRuns of one row's `paths` in an image of `cols` x `rows`; `ints` holds 4 cols values,
+/// `floats` 2 cols.
+SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_t* ints,
+                          float* floats) {
+  const SingleRuns runs{ints, ints + cols, ints + 2 * cols, floats, ints + 3 * cols,
+                        floats + cols};
+  FillSingleRunsLoop(paths.along, paths.across, paths.d_along, paths.d_across, paths.inv_d_along,
+                     paths.vertical, cols, rows, ints, ints + cols, ints + 2 * cols, floats,
+                     ints + 3 * cols, floats + cols);
+  return runs;
+}
 
 /// The mean of the render (taken as constant over each pixel, borders extended) along path c,
 /// uniform in time, from the sums along its major axis. The lines it crosses split it into
@@ -241,6 +292,8 @@ struct Scratch {
   std::vector<Lanes> row_knots, column_knots;
   std::vector<float> xs;     ///< normalised x of each column
   std::vector<float> paths;  ///< one row's RowPaths
+  std::vector<std::int32_t> run_ints;  ///< one row's SingleRuns
+  std::vector<float> run_floats;
 };
 
 /// Rounds the three channels of `mean` half up into o[0..2], clamped to [0, 255] (which only
@@ -316,6 +369,8 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
   scratch.xs.resize(cols);
   for (int c = 0; c < cols; ++c) scratch.xs[c] = static_cast<float>((c - k.cx) / k.fx);
   scratch.paths.resize(7 * static_cast<std::size_t>(cols));
+  scratch.run_ints.resize(4 * static_cast<std::size_t>(cols));
+  scratch.run_floats.resize(2 * static_cast<std::size_t>(cols));
   for (int r = 0; r < rows; ++r) {
     // The path runs from q - flow (row_time - T/2) to q - flow (row_time + T/2).
     const double row_time = (r - 0.5 * (rows - 1)) * timing.row_readout_s;
@@ -328,10 +383,21 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
       column_sums = BuildColumnSums(render_bgr, scratch.column_knots);
       have_column_sums = true;
     }
+    const SingleRuns runs = FillSingleRuns(paths, cols, rows, scratch.run_ints.data(),
+                                           scratch.run_floats.data());
     std::uint8_t* o = out.ptr<std::uint8_t>(r);
     for (int c = 0; c < cols; ++c, o += 3) {
       const LineSums& sums = paths.vertical[c] != 0.0f ? column_sums : row_sums;
-      StorePixel(MeanAlongPath(sums, paths, c), c + 1 < cols, o);
+      LanesF mean;
+      if (runs.single[c] != 0) {  // MeanAlongPath's wide case with one run, its ends known
+        PathIntegral integral;
+        integral.AddRun(sums, sums.Line(runs.line[c]), {runs.start_i[c], runs.start_f[c]},
+                        {runs.end_i[c], runs.end_f[c]});
+        mean = integral.Sum() * paths.inv_d_along[c];
+      } else {
+        mean = MeanAlongPath(sums, paths, c);
+      }
+      StorePixel(mean, c + 1 < cols, o);
     }
   }
 }
