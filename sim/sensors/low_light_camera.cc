@@ -115,6 +115,15 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
     throw std::invalid_argument("LowLightCamera: the light level must be finite and >= 0, got " +
                                 std::to_string(light_level));
   }
+  // The output curve: raw DN -> shown code.
+  const int max_dn = config_.adc_max_dn();
+  std::vector<std::uint8_t> output_curve(max_dn + 1);
+  const bool srgb = config_.output_gamma == "srgb";
+  for (int dn = 0; dn <= max_dn; ++dn) {
+    const double x = std::clamp((dn - config_.black_level_dn) / (max_dn - config_.black_level_dn),
+                                0.0, 1.0);
+    output_curve[dn] = static_cast<std::uint8_t>(std::lround(255.0 * (srgb ? LinearToSrgb(x) : x)));
+  }
   const double dark_e = config_.dark_current_e_per_s * config_.exposure_s;
   for (int code = 0; code < 256; ++code) {
     const double photons = PhotonsPerPixel(config_, code / 255.0, light_level_);
@@ -125,56 +134,72 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
     while (pmf[first] == 0.0) ++first;
     int last = static_cast<int>(pmf.size()) - 1;
     while (pmf[last] == 0.0) --last;
-    Level& level = levels_[code];
-    level.entry_offset = static_cast<std::uint32_t>(probability_.size());
-    level.support = static_cast<std::uint32_t>(last - first + 1);
-    level.first_dn = static_cast<std::uint32_t>(first);
+    dn_distributions_[code] = {static_cast<std::uint32_t>(probability_.size()),
+                               static_cast<std::uint32_t>(last - first + 1),
+                               static_cast<std::uint32_t>(first)};
     probability_.insert(probability_.end(), pmf.begin() + first, pmf.begin() + last + 1);
 
-    // Vose's alias method over the support.
-    const int n = static_cast<int>(level.support);
-    std::vector<double> scaled(n);
-    std::vector<int> small;
-    std::vector<int> large;
-    for (int i = 0; i < n; ++i) {
-      scaled[i] = pmf[first + i] * n;
-      (scaled[i] < 1.0 ? small : large).push_back(i);
+    // Stage 1: the shown code (the output curve is monotonic, so each code's DN are a run).
+    const int first_shown = output_curve[first], last_shown = output_curve[last];
+    std::vector<double> shown_pmf(last_shown - first_shown + 1, 0.0);
+    for (int dn = first; dn <= last; ++dn) shown_pmf[output_curve[dn] - first_shown] += pmf[dn];
+    shown_tables_[code] = AppendAliasTable(shown_pmf, static_cast<std::uint32_t>(first_shown));
+    // Stage 2: the DN given each shown code (a code no DN reaches has probability 0 and is never
+    // drawn; it gets a table of one value all the same).
+    dn_table_base_[code] = static_cast<std::uint32_t>(dn_tables_.size());
+    int dn = first;
+    for (int shown = first_shown; shown <= last_shown; ++shown) {
+      const int run_start = dn;
+      std::vector<double> given;
+      for (; dn <= last && output_curve[dn] == shown; ++dn) given.push_back(pmf[dn]);
+      if (given.empty()) given.push_back(1.0);
+      dn_tables_.push_back(AppendAliasTable(given, static_cast<std::uint32_t>(run_start)));
     }
-    // Entries left on either list at the end hold probability 1 up to rounding: they keep
-    // themselves (alias = self, so the coin does not matter).
-    std::vector<AliasEntry> entries(n);
-    for (int i = 0; i < n; ++i) entries[i] = (kKeepAll << 12) | static_cast<std::uint32_t>(i);
-    while (!small.empty() && !large.empty()) {
-      const int s = small.back();
-      small.pop_back();
-      const int l = large.back();
-      const auto keep = static_cast<std::uint32_t>(
-          std::min(std::floor(scaled[s] * 0x1.0p20 + 0.5), double(kKeepAll)));
-      entries[s] = (keep << 12) | static_cast<std::uint32_t>(l);
-      scaled[l] -= 1.0 - scaled[s];
-      if (scaled[l] < 1.0) {
-        large.pop_back();
-        small.push_back(l);
-      }
-    }
-    entries_.insert(entries_.end(), entries.begin(), entries.end());
-  }
-
-  const int max_dn = config_.adc_max_dn();
-  output_lut_.resize(max_dn + 1);
-  const bool srgb = config_.output_gamma == "srgb";
-  for (int dn = 0; dn <= max_dn; ++dn) {
-    const double x = std::clamp((dn - config_.black_level_dn) / (max_dn - config_.black_level_dn),
-                                0.0, 1.0);
-    output_lut_[dn] = static_cast<std::uint8_t>(std::lround(255.0 * (srgb ? LinearToSrgb(x) : x)));
   }
 }
 
+LowLightCamera::AliasTable LowLightCamera::AppendAliasTable(const std::vector<double>& pmf,
+                                                            std::uint32_t first) {
+  // Vose's alias method.
+  const int n = static_cast<int>(pmf.size());
+  double total = 0.0;
+  for (const double p : pmf) total += p;
+  std::vector<double> scaled(n);
+  std::vector<int> small;
+  std::vector<int> large;
+  for (int i = 0; i < n; ++i) {
+    // A run of zero probability (never drawn) is spread evenly, so that the table is valid.
+    scaled[i] = total > 0.0 ? pmf[i] / total * n : 1.0;
+    (scaled[i] < 1.0 ? small : large).push_back(i);
+  }
+  // Entries left on either list at the end hold probability 1 up to rounding: they keep
+  // themselves (alias = self, so the coin does not matter).
+  std::vector<AliasEntry> entries(n);
+  for (int i = 0; i < n; ++i) entries[i] = (kKeepAll << 12) | static_cast<std::uint32_t>(i);
+  while (!small.empty() && !large.empty()) {
+    const int s = small.back();
+    small.pop_back();
+    const int l = large.back();
+    const auto keep = static_cast<std::uint32_t>(
+        std::min(std::floor(scaled[s] * 0x1.0p20 + 0.5), double(kKeepAll)));
+    entries[s] = (keep << 12) | static_cast<std::uint32_t>(l);
+    scaled[l] -= 1.0 - scaled[s];
+    if (scaled[l] < 1.0) {
+      large.pop_back();
+      small.push_back(l);
+    }
+  }
+  const AliasTable table{static_cast<std::uint32_t>(entries_.size()),
+                         static_cast<std::uint32_t>(n), first};
+  entries_.insert(entries_.end(), entries.begin(), entries.end());
+  return table;
+}
+
 double LowLightCamera::OutputProbability(int code, int dn) const {
-  const Level& level = levels_.at(code);
-  const int i = dn - static_cast<int>(level.first_dn);
-  if (i < 0 || i >= static_cast<int>(level.support)) return 0.0;
-  return probability_[level.entry_offset + i];
+  const DnDistribution& d = dn_distributions_.at(code);
+  const int i = dn - static_cast<int>(d.first_dn);
+  if (i < 0 || i >= static_cast<int>(d.support)) return 0.0;
+  return probability_[d.offset + i];
 }
 
 CameraImage LowLightCamera::Apply(const cv::Mat& rendered_bgr, RandomStream& stream) const {
@@ -202,26 +227,35 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
   if (raw_dn != nullptr) raw_dn->create(rendered_bgr.size(), CV_16UC3);
   bgr.create(rendered_bgr.size(), CV_8UC3);
   const int values_per_row = rendered_bgr.cols * 3;
+  // The frame's first word seeds the DN draws (stage 2), whether or not they are made.
+  RandomStream dn_stream(stream.NextU64(), "raw_dn");
   // A local copy of the stream can live in registers: the byte stores below could otherwise
   // alias its state and force it through memory on every draw.
   RandomStream local = stream;
-  const Level* levels = levels_.data();
+  const AliasTable* shown_tables = shown_tables_.data();
+  const AliasTable* dn_tables = dn_tables_.data();
+  const std::uint32_t* dn_table_base = dn_table_base_.data();
   const AliasEntry* entries = entries_.data();
-  const std::uint8_t* output_lut = output_lut_.data();
-  // One value from 32 random bits r: entry floor(r n / 2^32), coin the low 32 bits of r n.
-  const auto draw = [&](std::uint8_t code, std::uint32_t bits) {
-    const Level& level = levels[code];
-    const std::uint64_t scaled = static_cast<std::uint64_t>(bits) * level.support;
+  // One value of `table` from 32 random bits r: entry floor(r n / 2^32), coin the low 32 bits
+  // of r n.
+  const auto draw = [entries](const AliasTable& table, std::uint32_t bits) {
+    const std::uint64_t scaled = static_cast<std::uint64_t>(bits) * table.support;
     const auto i = static_cast<std::uint32_t>(scaled >> 32);
-    const AliasEntry entry = entries[level.entry_offset + i];
+    const AliasEntry entry = entries[table.entry_offset + i];
     // Select without a branch: the coin is random, so a branch would often mispredict.
     const std::uint32_t keep_mask =
         0u - static_cast<std::uint32_t>((static_cast<std::uint32_t>(scaled) >> 12) < (entry >> 12));
     const std::uint32_t alias = entry & 0xFFFu;
-    return static_cast<std::uint16_t>(level.first_dn + ((i & keep_mask) | (alias & ~keep_mask)));
+    return table.first + ((i & keep_mask) | (alias & ~keep_mask));
+  };
+  // The DN of render value `code` shown as `shown`.
+  const auto draw_dn = [&](std::uint8_t code, std::uint32_t shown, std::uint32_t bits) {
+    const AliasTable& table =
+        dn_tables[dn_table_base[code] + shown - shown_tables[code].first];
+    return static_cast<std::uint16_t>(draw(table, bits));
   };
   // The row loop with and without the raw image: a branch per value would cost more than the
-  // store it saves.
+  // draw it saves.
   const auto rows = [&](auto keep_raw) {
     for (int row = 0; row < rendered_bgr.rows; ++row) {
       const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);
@@ -230,19 +264,23 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
       int i = 0;
       for (; i + 1 < values_per_row; i += 2) {
         const std::uint64_t bits = local.NextU64();
-        const std::uint16_t a = draw(in[i], static_cast<std::uint32_t>(bits));
-        const std::uint16_t b = draw(in[i + 1], static_cast<std::uint32_t>(bits >> 32));
+        const std::uint32_t a = draw(shown_tables[in[i]], static_cast<std::uint32_t>(bits));
+        const std::uint32_t b = draw(shown_tables[in[i + 1]], static_cast<std::uint32_t>(bits >> 32));
+        shown[i] = static_cast<std::uint8_t>(a);
+        shown[i + 1] = static_cast<std::uint8_t>(b);
         if constexpr (decltype(keep_raw)::value) {
-          raw[i] = a;
-          raw[i + 1] = b;
+          const std::uint64_t dn_bits = dn_stream.NextU64();
+          raw[i] = draw_dn(in[i], a, static_cast<std::uint32_t>(dn_bits));
+          raw[i + 1] = draw_dn(in[i + 1], b, static_cast<std::uint32_t>(dn_bits >> 32));
         }
-        shown[i] = output_lut[a];
-        shown[i + 1] = output_lut[b];
       }
       if (i < values_per_row) {
-        const std::uint16_t a = draw(in[i], static_cast<std::uint32_t>(local.NextU64()));
-        if constexpr (decltype(keep_raw)::value) raw[i] = a;
-        shown[i] = output_lut[a];
+        const std::uint32_t a =
+            draw(shown_tables[in[i]], static_cast<std::uint32_t>(local.NextU64()));
+        shown[i] = static_cast<std::uint8_t>(a);
+        if constexpr (decltype(keep_raw)::value) {
+          raw[i] = draw_dn(in[i], a, static_cast<std::uint32_t>(dn_stream.NextU64()));
+        }
       }
     }
   };

@@ -41,14 +41,19 @@ struct CameraImage {
   cv::Mat bgr;
 };
 
-/// The camera model for one configuration. Construction tabulates, for each of the 256 possible
+/// The camera model for one configuration. Construction computes, for each of the 256 possible
 /// values of an 8-bit render, the exact distribution of the ADC output (Poisson photo-electrons
-/// and dark current, Gaussian read noise, full-well clip, gain, offset, rounding and ADC clip)
-/// as an alias table; Apply then draws every value from 32 random bits r: the entry is
+/// and dark current, Gaussian read noise, full-well clip, gain, offset, rounding and ADC clip),
+/// and from it two stages of alias tables:
+///   1. the distribution of the shown 8-bit code (the output curve of the DN), per render value;
+///   2. the distribution of the DN given the shown code, per render value and shown code.
+/// Every value draws its shown code from 32 random bits r of `stream`: the entry is
 /// floor(r n / 2^32) of the table's n, the low 32 bits of r n are the coin (compared at 20
-/// bits). A table holds one 4-byte entry per DN of the distribution's support, so that the
-/// tables of a bright image stay in the core's cache. All three channels share the sensor
-/// constants. Apply is a pure function of (render, config, stream).
+/// bits). Apply then draws the DN in the same way from a stream seeded by the frame's first
+/// word, which ApplyShown skips: both leave `stream` at the same place and show the same image.
+/// The shown codes' tables hold a 4-byte entry per code of the support (about a tenth of its
+/// DN), so that the tables of a bright image stay in the core's cache. All three channels share
+/// the sensor constants. Apply is a pure function of (render, config, stream).
 class LowLightCamera {
  public:
   /// `light_level`: the scene light factor the render leaves out (OnboardCamera::light_level).
@@ -72,25 +77,37 @@ class LowLightCamera {
   double light_level() const { return light_level_; }
 
  private:
-  struct Level {
-    std::uint32_t entry_offset = 0;  ///< first entry of this level, in entries_ and probability_
-    std::uint32_t support = 0;       ///< DN values from first_dn on, the table's size
-    std::uint32_t first_dn = 0;      ///< smallest DN with non-zero probability
-  };
-  /// Alias method: with entry i picked uniformly, output first_dn + i if the coin is below
-  /// keep, else first_dn + alias. Packed as keep (a fraction of 2^20) << 12 | alias: the
-  /// support of a 12-bit ADC has at most 4096 values.
+  /// Alias method: with entry i picked uniformly, output first + i if the coin is below keep,
+  /// else first + alias. Packed as keep (a fraction of 2^20) << 12 | alias: the support of a
+  /// 12-bit ADC has at most 4096 values.
   using AliasEntry = std::uint32_t;
+  struct AliasTable {
+    std::uint32_t entry_offset = 0;  ///< its first entry in entries_
+    std::uint32_t support = 0;       ///< the values from `first` on, the table's size
+    std::uint32_t first = 0;         ///< smallest value with non-zero probability
+  };
+  /// P(DN) of one render value: DN first_dn .. first_dn + support - 1 at offset in probability_.
+  struct DnDistribution {
+    std::uint32_t offset = 0;
+    std::uint32_t support = 0;
+    std::uint32_t first_dn = 0;
+  };
+  /// Appends the alias table of `pmf` over first .. first + pmf.size() - 1 (normalised here).
+  AliasTable AppendAliasTable(const std::vector<double>& pmf, std::uint32_t first);
   /// Apply's draws into `bgr` and, when `raw_dn` is not null, the raw image.
   void Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv::Mat* raw_dn,
             cv::Mat& bgr) const;
 
   CameraNoiseConfig config_;
   double light_level_ = 1.0;
-  std::array<Level, 256> levels_{};
-  std::vector<double> probability_;  ///< P(DN) over each level's support
-  std::vector<AliasEntry> entries_;  ///< each level's table, in the same places
-  std::vector<std::uint8_t> output_lut_;       ///< raw DN -> output code
+  std::array<DnDistribution, 256> dn_distributions_{};
+  std::vector<double> probability_;          ///< P(DN) over each render value's support
+  std::array<AliasTable, 256> shown_tables_{};  ///< stage 1, per render value
+  /// Stage 2: the table of (render value v, shown code o) is dn_tables_[dn_table_base_[v] + o -
+  /// shown_tables_[v].first].
+  std::vector<AliasTable> dn_tables_;
+  std::array<std::uint32_t, 256> dn_table_base_{};
+  std::vector<AliasEntry> entries_;  ///< every table's entries
 };
 
 }  // namespace dve
