@@ -35,48 +35,50 @@ inline float Cut(float px) { return std::min(std::max(px, -kMaxPathPx), kMaxPath
 constexpr float kExactLengthPx = 0.5f;
 
 /// Running sums of the render along its rows or its columns (lines): knot i of a line holds
-/// the sum of its pixels 0 .. i-1 (exact, int32), so a line's integral between any two
-/// positions is a difference of two knots plus the fractions of the end pixels.
+/// the sum of its pixels 0 .. i-1 (whole numbers, exact in float: below 2^24 on lines up to
+/// 65,000 pixels), so a line's integral between any two positions is a difference of two knots
+/// plus the fractions of the end pixels.
 struct LineSums {
-  const Lanes* knots;
+  const LanesF* knots;
   std::ptrdiff_t line_stride;  ///< from line k to line k + 1
   std::ptrdiff_t knot_stride;  ///< from knot i to knot i + 1 of a line
   int length;                  ///< pixels per line
   int last_line;
 
-  const Lanes* Line(int k) const { return knots + k * line_stride; }
-  Lanes Knot(const Lanes* line, int i) const { return line[i * knot_stride]; }
-  LanesF Pixel(const Lanes* line, int i) const {
-    return __builtin_convertvector(Knot(line, i + 1) - Knot(line, i), LanesF);
-  }
+  const LanesF* Line(int k) const { return knots + k * line_stride; }
+  LanesF Knot(const LanesF* line, int i) const { return line[i * knot_stride]; }
+  LanesF Pixel(const LanesF* line, int i) const { return Knot(line, i + 1) - Knot(line, i); }
 };
 
 inline Lanes PixelLanes(const std::uint8_t* p) { return Lanes{p[0], p[1], p[2], 0}; }
+// The sums run in integers (one cycle an add, where a float add takes three) and are stored
+// as floats.
+inline LanesF AsFloat(Lanes sum) { return __builtin_convertvector(sum, LanesF); }
 
 /// Fills `knots` with the sums along the rows of `bgr` ((cols + 1) knots per row).
-LineSums BuildRowSums(const cv::Mat& bgr, std::vector<Lanes>& knots) {
+LineSums BuildRowSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
   const int rows = bgr.rows, cols = bgr.cols;
   knots.resize(static_cast<std::size_t>(rows) * (cols + 1));
-  Lanes* knot = knots.data();
+  LanesF* knot = knots.data();
   for (int r = 0; r < rows; ++r) {
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
     Lanes sum{};
-    *knot++ = sum;
-    for (int c = 0; c < cols; ++c, p += 3) *knot++ = sum += PixelLanes(p);
+    *knot++ = AsFloat(sum);
+    for (int c = 0; c < cols; ++c, p += 3) *knot++ = AsFloat(sum += PixelLanes(p));
   }
   return {knots.data(), cols + 1, 1, cols, rows - 1};
 }
 
 /// Fills `knots` with the sums down the columns of `bgr`, stored row by row (knot r of
 /// column c at r cols + c), so that they are built in one pass over the image.
-LineSums BuildColumnSums(const cv::Mat& bgr, std::vector<Lanes>& knots) {
+LineSums BuildColumnSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
   const int rows = bgr.rows, cols = bgr.cols;
-  knots.assign(static_cast<std::size_t>(rows + 1) * cols, Lanes{});
+  knots.assign(static_cast<std::size_t>(rows + 1) * cols, LanesF{});
   for (int r = 0; r < rows; ++r) {
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
-    const Lanes* above = knots.data() + static_cast<std::size_t>(r) * cols;
-    Lanes* below = knots.data() + static_cast<std::size_t>(r + 1) * cols;
-    for (int c = 0; c < cols; ++c, p += 3) below[c] = above[c] + PixelLanes(p);
+    const LanesF* above = knots.data() + static_cast<std::size_t>(r) * cols;
+    LanesF* below = knots.data() + static_cast<std::size_t>(r + 1) * cols;
+    for (int c = 0; c < cols; ++c, p += 3) below[c] = above[c] + AsFloat(PixelLanes(p));
   }
   return {knots.data(), 1, cols, rows, cols - 1};
 }
@@ -98,19 +100,19 @@ inline LinePosition At(float s, int length) {
 /// The integral of the render along a path, as an exact integer part (whole pixels) and the
 /// float fractions of the end pixels of each run.
 struct PathIntegral {
-  Lanes whole{};
+  LanesF whole{};
   LanesF part{};
 
   /// Adds `line`'s integral from s0 to s1 [px] (negative when s1 < s0): with
   /// P(s) = knot[i] + f pixel[i] the integral from the image's edge, P(s1) - P(s0).
-  void AddRun(const LineSums& sums, const Lanes* line, float s0, float s1) {
+  void AddRun(const LineSums& sums, const LanesF* line, float s0, float s1) {
     AddRun(sums, line, At(s0, sums.length), At(s1, sums.length));
   }
-  void AddRun(const LineSums& sums, const Lanes* line, LinePosition a, LinePosition b) {
+  void AddRun(const LineSums& sums, const LanesF* line, LinePosition a, LinePosition b) {
     whole += sums.Knot(line, b.i) - sums.Knot(line, a.i);
     part += b.f * sums.Pixel(line, b.i) - a.f * sums.Pixel(line, a.i);
   }
-  LanesF Sum() const { return __builtin_convertvector(whole, LanesF) + part; }
+  LanesF Sum() const { return whole + part; }
 };
 
 /// One row's paths, column by column (arrays, so that the loop filling them vectorises). A
@@ -201,7 +203,7 @@ LanesF MeanAlongPath(const LineSums& sums, const RowPaths& paths, int c) {
     return integral.Sum() * paths.inv_d_along[c];
   }
   const auto middle_pixel = [&sums, s0, ds](int k, float share0, float share1) {
-    const Lanes* line = sums.Line(k);
+    const LanesF* line = sums.Line(k);
     return sums.Pixel(line, At(s0 + 0.5f * (share0 + share1) * ds, sums.length).i);
   };
   if (first == last) return middle_pixel(first, 0.0f, 1.0f);
@@ -289,7 +291,7 @@ class ImageMotion {
 
 /// Buffers kept from frame to frame (one set per thread): the row and column sums are 5 MB each.
 struct Scratch {
-  std::vector<Lanes> row_knots, column_knots;
+  std::vector<LanesF> row_knots, column_knots;
   std::vector<float> xs;     ///< normalised x of each column
   std::vector<float> paths;  ///< one row's RowPaths
   std::vector<std::int32_t> run_ints;  ///< one row's SingleRuns
@@ -297,9 +299,10 @@ struct Scratch {
 };
 
 /// Rounds the three channels of `mean` half up into o[0..2], clamped to [0, 255] (which only
-/// float error at the ends of the range can leave); `spill`: o[3] may be written too (the next
-/// pixel's first byte, which that pixel then overwrites).
-inline void StorePixel(LanesF mean, bool spill, std::uint8_t* o) {
+/// float error at the ends of the range can leave); kSpill: o[3] is written too (the next
+/// pixel's first byte, which that pixel then overwrites), so that the store is one word.
+template <bool kSpill>
+inline void StorePixel(LanesF mean, std::uint8_t* o) {
   // Truncating mean + 1/2 rounds half up for mean >= -1/2 and gives at most 0 below.
   const Lanes rounded = __builtin_convertvector(mean + 0.5f, Lanes);
   std::uint32_t bytes = 0;
@@ -312,7 +315,7 @@ inline void StorePixel(LanesF mean, bool spill, std::uint8_t* o) {
     bytes = bytes << 8 | static_cast<std::uint32_t>(std::clamp(rounded[channel], 0, 255));
   }
 #endif
-  std::memcpy(o, &bytes, spill ? 4 : 3);  // little-endian: channel 0 first
+  std::memcpy(o, &bytes, kSpill ? 4 : 3);  // little-endian: channel 0 first
 }
 
 }  // namespace
@@ -385,19 +388,26 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
     }
     const SingleRuns runs = FillSingleRuns(paths, cols, rows, scratch.run_ints.data(),
                                            scratch.run_floats.data());
-    std::uint8_t* o = out.ptr<std::uint8_t>(r);
-    for (int c = 0; c < cols; ++c, o += 3) {
-      const LineSums& sums = paths.vertical[c] != 0.0f ? column_sums : row_sums;
-      LanesF mean;
-      if (runs.single[c] != 0) {  // MeanAlongPath's wide case with one run, its ends known
-        PathIntegral integral;
-        integral.AddRun(sums, sums.Line(runs.line[c]), {runs.start_i[c], runs.start_f[c]},
-                        {runs.end_i[c], runs.end_f[c]});
-        mean = integral.Sum() * paths.inv_d_along[c];
-      } else {
-        mean = MeanAlongPath(sums, paths, c);
-      }
-      StorePixel(mean, c + 1 < cols, o);
+    // A row whose paths all run along the rows (the usual case) has its own loop, without
+    // the choice of sums per pixel.
+    const auto mean = [&](int c, auto all_along_rows) {
+      const LineSums& sums =
+          all_along_rows || paths.vertical[c] == 0.0f ? row_sums : column_sums;
+      if (runs.single[c] == 0) return MeanAlongPath(sums, paths, c);
+      PathIntegral integral;  // MeanAlongPath's wide case with one run, its ends known
+      integral.AddRun(sums, sums.Line(runs.line[c]), {runs.start_i[c], runs.start_f[c]},
+                      {runs.end_i[c], runs.end_f[c]});
+      return integral.Sum() * paths.inv_d_along[c];
+    };
+    const auto store_row = [&](auto all_along_rows) {
+      std::uint8_t* o = out.ptr<std::uint8_t>(r);
+      for (int c = 0; c + 1 < cols; ++c) StorePixel<true>(mean(c, all_along_rows), o + 3 * c);
+      StorePixel<false>(mean(cols - 1, all_along_rows), o + 3 * (cols - 1));
+    };
+    if (vertical_count == 0) {
+      store_row(std::true_type{});
+    } else {
+      store_row(std::false_type{});
     }
   }
 }
