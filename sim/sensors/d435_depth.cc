@@ -107,6 +107,40 @@ void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
   }
 }
 
+/// One line of a symmetric filter: out[c] = sum over |j| <= radius of taps[|j|] centre[c + j
+/// tap_stride], for c < n (taps[0] is the kernel's centre). The taps are taken in pairs, and
+/// each is one pass over the line, so that the loops vectorise across c: tap_stride 1 filters
+/// along a row, the row stride down the columns.
+DVE_VECTOR_CLONES
+void FilterSymmetric(const float* __restrict centre, std::ptrdiff_t tap_stride,
+                     const float* __restrict taps, int radius, int n, float* __restrict out) {
+  for (int c = 0; c < n; ++c) out[c] = taps[0] * centre[c];
+  for (int j = 1; j <= radius; ++j) {
+    const float weight = taps[j];
+    const float* before = centre - j * tap_stride;
+    const float* after = centre + j * tap_stride;
+    for (int c = 0; c < n; ++c) out[c] += weight * (before[c] + after[c]);
+  }
+}
+
+/// `white` (CV_32FC1, padded by the kernel's radius on every side) smoothed with the separable
+/// symmetric `kernel` down its columns and then along its rows, into `smooth` (the unpadded
+/// size): only the part that needs no border, a row at a time. `column_pass`: scratch.
+void SmoothSeparable(const cv::Mat& white, const cv::Mat& kernel, cv::Mat& smooth,
+                     std::vector<float>& column_pass) {
+  const int radius = kernel.rows / 2;
+  const int rows = white.rows - 2 * radius, cols = white.cols - 2 * radius;
+  smooth.create(rows, cols, CV_32FC1);
+  column_pass.resize(white.cols);
+  const float* taps = kernel.ptr<float>(radius);
+  const auto row_stride = static_cast<std::ptrdiff_t>(white.step1());
+  for (int r = 0; r < rows; ++r) {
+    FilterSymmetric(white.ptr<float>(r + radius), row_stride, taps, radius, white.cols,
+                    column_pass.data());
+    FilterSymmetric(column_pass.data() + radius, 1, taps, radius, cols, smooth.ptr<float>(r));
+  }
+}
+
 /// A unit-variance Gaussian field of `size`, smoothed with `kernel` (white when empty); a view
 /// into `white` or `smooth`. Padding by the kernel radius gives border pixels the same
 /// statistics as inner ones. A smoothed field is a weighted sum of many white values (the
@@ -116,6 +150,7 @@ void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
 /// cheaper than normals; a white field needs true normals.
 cv::Mat GaussianField(cv::Size size, const cv::Mat& kernel, RandomStream& stream, cv::Mat& white,
                       cv::Mat& smooth) {
+  thread_local std::vector<float> column_pass;
   const int pad = kernel.empty() ? 0 : kernel.rows / 2;
   white.create(size.height + 2 * pad, size.width + 2 * pad, CV_32FC1);
   if (kernel.empty()) {
@@ -123,9 +158,8 @@ cv::Mat GaussianField(cv::Size size, const cv::Mat& kernel, RandomStream& stream
     return white;
   }
   FillUnitUniforms(white.ptr<float>(0), white.total(), stream);
-  cv::sepFilter2D(white, smooth, CV_32F, kernel, kernel, cv::Point(-1, -1), 0.0,
-                  cv::BORDER_REPLICATE);
-  return smooth(cv::Rect(pad, pad, size.width, size.height));
+  SmoothSeparable(white, kernel, smooth, column_pass);
+  return smooth;
 }
 
 }  // namespace
