@@ -107,6 +107,14 @@ void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
   }
 }
 
+/// Fills `count` 16-bit words from `stream`, four from each 64-bit output (the low ones first).
+void FillWords(std::uint16_t* out, std::size_t count, RandomStream& stream) {
+  for (std::size_t done = 0; done < count; done += 4) {
+    const std::uint64_t bits = stream.NextU64();
+    std::memcpy(out + done, &bits, std::min<std::size_t>(4, count - done) * sizeof out[0]);
+  }
+}
+
 /// One line of a symmetric filter: out[c] = sum over |j| <= radius of taps[|j|] centre[c + j
 /// tap_stride], for c < n (taps[0] is the kernel's centre). The taps are taken in pairs, and
 /// each is one pass over the line, so that the loops vectorise across c: tap_stride 1 filters
@@ -203,12 +211,6 @@ cv::Mat D435DepthModel::NoiseField(cv::Size size, RandomStream& stream, cv::Mat&
 
 namespace {
 
-/// A pixel of a row with an artefact to draw for.
-struct FlaggedPixel {
-  int column;
-  bool discontinuity;  ///< else grazing
-};
-
 /// Buffers reused from frame to frame (one set per thread): fresh multi-megabyte allocations
 /// cost a page fault per 4 KiB, more than the model itself.
 struct Scratch {
@@ -216,8 +218,8 @@ struct Scratch {
   /// Per column of a row: the nearest and farthest return of its three rows, then of the 3x3
   /// neighbourhood.
   std::vector<float> column_near, column_far, near_row, far_row;
-  std::vector<FlaggedPixel> flagged;  ///< the pixels of a row that draw for an artefact
-  std::vector<double> uniforms;       ///< their draws
+  std::vector<std::uint16_t> words;     ///< a random word per pixel of a row
+  std::vector<std::int32_t> artefacts;  ///< ArtefactRow's outcome per pixel of a row
   std::vector<float> covered_from;  ///< OcclusionRow's running minimum
   std::vector<double> xs, ys;
   std::vector<float> xs_f;
@@ -226,7 +228,7 @@ struct Scratch {
   std::vector<float> right_x;  ///< per pixel of a row: x / z as the right imager sees it
   std::vector<float> measured_row;
   std::vector<float> grazing_row;
-  std::vector<std::uint8_t> artefact_row;
+  std::vector<std::uint8_t> flying_row;  ///< 1 for a flying pixel
 };
 
 /// For pixel c of a row: the dot product of the surface normal with the pixel's ray, and the
@@ -319,17 +321,13 @@ struct Validity {
   float f_band;      ///< f (B - c) [px m]: the left band is a z < f (B - c)
   float width;       ///< the left imager's width [px]
   float min_range, max_range;
-  float jump;  ///< edge_jump_fraction
 };
 
 /// Fate and output of every pixel of a row as if it had no artefact, branch-free so that it
-/// vectorises; artefact[c] = 1 marks the pixels with a return that are on a discontinuity or
-/// beyond the grazing start angle, which the caller then redoes one by one. Most pixels have
-/// no artefact, so this pass is the whole cost for them.
+/// vectorises (ArtefactRow then applies the artefacts).
 DVE_VECTOR_CLONES
 void ValidRow(const Validity& v, const float* view_a, const float* z, const float* measured,
-              const float* near, const float* far, const float* grazing, int n, float* out,
-              std::uint8_t* fate, std::uint8_t* artefact) {
+              int n, float* out, std::uint8_t* fate) {
   // Written with all-ones/all-zeros integer masks instead of conditions: GCC vectorises
   // that, not a chain of ?: (control flow).
   constexpr std::int32_t kNone = int(DepthPixelFate::kNoReturn);
@@ -343,7 +341,6 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
   const std::int32_t row_outside = mask(v.row_outside);
   const float fc = v.fc, f_band = v.f_band, width = v.width;
   const float min_range = v.min_range, max_range = v.max_range;
-  const float jump = v.jump;
   for (int c = 0; c < n; ++c) {
     const float zc = z[c], mc = measured[c], az = view_a[c] * zc;
     const std::int32_t hit = mask(zc > 0.0f);
@@ -361,10 +358,69 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
     out_bits &= hit & ~unseen & ~band & in_range;
     std::memcpy(&out[c], &out_bits, sizeof out_bits);
   }
-  // A loop of its own: with these loads in the loop above, GCC 12 vectorises neither.
+}
+
+/// What steps 1 and 2 do to one pixel.
+enum Artefact : std::int32_t { kNoArtefact = 0, kDropout = 1, kHole = 2, kFlying = 3 };
+
+/// The inputs of ArtefactRow.
+struct ArtefactInputs {
+  const float* z_up;
+  const float* z;
+  const float* z_down;
+  const float* near;     ///< nearest return of each 3x3 neighbourhood
+  const float* far;      ///< farthest
+  const float* grazing;  ///< GrazingRow's (cos(angle) / cos(start))^2
+  const std::uint16_t* words;  ///< a random word per pixel: its uniform (w + 1/2) / 2^16
+  float jump, p_drop, p_fly;
+};
+
+/// Steps 1 and 2 for every pixel of a row, branch-free so that it vectorises: a pixel with a
+/// return on a discontinuity (its 3x3 neighbourhood spans more than `jump` of its nearest
+/// depth) drops out when u < p_drop and flies when u < p_drop + p_fly; one beyond the grazing
+/// start angle, all four neighbours with a return, is a hole when u < 1 - cos(angle) /
+/// cos(start). Border pixels are never grazing (no normal), and their neighbours are not read.
+DVE_VECTOR_CLONES
+void ArtefactRow(const ArtefactInputs& in, int n, std::int32_t* artefact) {
+  const float jump = in.jump, p_drop = in.p_drop, p_fly = in.p_fly;
+  const auto decide = [&](int c, bool may_graze) {
+    const float u = (static_cast<float>(in.words[c]) + 0.5f) * 0x1.0p-16f, keep = 1.0f - u;
+    const bool hit = in.z[c] > 0.0f;
+    const bool edge = hit & (in.far[c] - in.near[c] > jump * in.near[c]);
+    const bool dropout = edge & (u < p_drop);
+    const bool flying = edge & !dropout & (u < p_drop + p_fly);
+    const bool hole = may_graze & hit & !edge & (in.grazing[c] < keep * keep);
+    return static_cast<std::int32_t>(dropout * kDropout + hole * kHole + flying * kFlying);
+  };
+  for (int c = 1; c + 1 < n; ++c) {
+    const bool neighbours = (in.z[c - 1] > 0.0f) & (in.z[c + 1] > 0.0f) & (in.z_up[c] > 0.0f) &
+                            (in.z_down[c] > 0.0f);
+    artefact[c] = decide(c, neighbours);
+  }
+  artefact[0] = decide(0, false);
+  if (n > 1) artefact[n - 1] = decide(n - 1, false);
+}
+
+/// Applies ArtefactRow's dropouts and holes to a row's fates and depths (left-band and
+/// outside-view fates stand: those pixels have depth 0 already), branch-free, and flags the
+/// flying pixels for the caller.
+DVE_VECTOR_CLONES
+void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std::uint8_t* fate,
+                           std::uint8_t* flying) {
   for (int c = 0; c < n; ++c) {
-    const bool edge = far[c] - near[c] > jump * near[c];
-    artefact[c] = static_cast<std::uint8_t>((z[c] > 0.0f) & (edge | (grazing[c] < 1.0f)));
+    const bool removed = (artefact[c] == kDropout) | (artefact[c] == kHole);
+    out[c] = removed ? 0.0f : out[c];
+  }
+  for (int c = 0; c < n; ++c) {
+    const std::uint8_t prior = fate[c];
+    const bool unseen = (prior == std::uint8_t(DepthPixelFate::kLeftBand)) |
+                        (prior == std::uint8_t(DepthPixelFate::kOutsideDepthView));
+    const std::uint8_t removed_as = artefact[c] == kDropout
+                                        ? std::uint8_t(DepthPixelFate::kEdgeDropout)
+                                        : std::uint8_t(DepthPixelFate::kGrazingHole);
+    const bool removed = (artefact[c] == kDropout) | (artefact[c] == kHole);
+    fate[c] = removed & !unseen ? removed_as : prior;
+    flying[c] = static_cast<std::uint8_t>(artefact[c] == kFlying);
   }
 }
 
@@ -477,8 +533,8 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
        {&scratch.column_near, &scratch.column_far, &scratch.near_row, &scratch.far_row}) {
     row->resize(cols);
   }
-  scratch.flagged.resize(cols);
-  scratch.uniforms.resize(cols);
+  scratch.words.resize(cols);
+  scratch.artefacts.resize(cols);
 
   // Configuration in locals: the compiler cannot keep members in registers across the byte
   // stores below.
@@ -500,19 +556,15 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   const double p_drop = config_.edge_dropout_probability;
   const double p_fly = config_.flying_pixel_probability;
   const double jump = config_.edge_jump_fraction;
-  // RandomStream::Uniform01, inline.
-  const auto uniform = [&stream] {
-    return static_cast<double>(static_cast<std::int64_t>(stream.NextU64() >> 11)) * 0x1.0p-53;
-  };
   scratch.measured_row.resize(cols);
   float* const measured_row = scratch.measured_row.data();
   scratch.grazing_row.resize(cols);
   float* const grazing_row = scratch.grazing_row.data();
 
-  scratch.artefact_row.resize(cols);
-  std::uint8_t* const artefact_row = scratch.artefact_row.data();
-  FlaggedPixel* const flagged = scratch.flagged.data();
-  double* const uniforms = scratch.uniforms.data();
+  scratch.flying_row.resize(cols);
+  std::uint8_t* const flying_row = scratch.flying_row.data();
+  std::uint16_t* const words = scratch.words.data();
+  std::int32_t* const artefacts = scratch.artefacts.data();
   const double c_off = config_.color_offset_m;
   Validity validity{left_band,
                     false,
@@ -520,8 +572,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
                     static_cast<float>(f_depth * (config_.baseline_m - c_off)),
                     static_cast<float>(config_.depth_width_px),
                     static_cast<float>(min_range),
-                    static_cast<float>(max_range),
-                    static_cast<float>(jump)};
+                    static_cast<float>(max_range)};
   const bool occlusion = config_.occlusion_shadow;
   const float shift = static_cast<float>(c_off - config_.baseline_m);
   // Half a pixel of footprint less a quarter pixel of margin (OcclusionRow).
@@ -555,51 +606,27 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     } else {
       std::fill(grazing_row, grazing_row + cols, kNotGrazing);
     }
-    ValidRow(validity, scratch.view_a.data(), z_row, measured_row, near_row, far_row, grazing_row,
-             cols, o_row, f_row, artefact_row);
-    // The pixels with an artefact that draw a uniform, in raster order (the order of the
-    // draws): discontinuities, and grazing pixels whose four neighbours have a return (border
-    // pixels never are grazing). The draws then run back to back.
-    int count = 0;
-    for (int c = NextFlagged(artefact_row, 0, cols); c < cols;
-         c = NextFlagged(artefact_row, c + 1, cols)) {
+    ValidRow(validity, scratch.view_a.data(), z_row, measured_row, cols, o_row, f_row);
+    // 1. and 2.: a random word for every pixel, whether or not it has an artefact.
+    FillWords(words, cols, stream);
+    const ArtefactInputs artefact_inputs{z_up,        z_row, z_down,     near_row,
+                                         far_row,     grazing_row,   words,
+                                         float(jump), float(p_drop), float(p_fly)};
+    ArtefactRow(artefact_inputs, cols, artefacts);
+    ApplyDropoutsAndHoles(artefacts, cols, o_row, f_row, flying_row);
+    // The flying pixels: a depth between the nearest and the farthest, measured again (steps
+    // 3 and 5) and checked against the range (4).
+    for (int c = NextFlagged(flying_row, 0, cols); c < cols;
+         c = NextFlagged(flying_row, c + 1, cols)) {
+      const double u = (words[c] + 0.5) * 0x1.0p-16;
       const double z_near = near_row[c], z_far = far_row[c];
-      const bool discontinuity = z_far - z_near > jump * z_near;
-      const bool grazing = !discontinuity && z_row[c - 1] > 0.0f && z_row[c + 1] > 0.0f &&
-                           z_up[c] > 0.0f && z_down[c] > 0.0f;
-      flagged[count] = {c, discontinuity};
-      count += discontinuity || grazing;
-    }
-    for (int i = 0; i < count; ++i) uniforms[i] = uniform();
-    for (int i = 0; i < count; ++i) {
-      const int c = flagged[i].column;
-      const double u = uniforms[i];
-      double z = z_row[c];
-      DepthPixelFate outcome = DepthPixelFate::kValid;
-      if (flagged[i].discontinuity) {
-        // 1. Discontinuity.
-        if (u < p_drop) {
-          outcome = DepthPixelFate::kEdgeDropout;
-        } else if (u < p_drop + p_fly) {
-          const double z_near = near_row[c], z_far = far_row[c];
-          outcome = DepthPixelFate::kFlyingPixel;
-          z = z_near + (u - p_drop) / p_fly * (z_far - z_near);
-        }
-      } else if (const double keep = 1.0 - u; grazing_row[c] < keep * keep) {
-        // 2. Grazing angle: a hole when u < 1 - cos(angle) / cos(start) (GrazingRow).
-        outcome = DepthPixelFate::kGrazingHole;
-      }
-      if (outcome == DepthPixelFate::kValid) continue;  // ValidRow's result stands
-      // 3. and 5. Noise and quantisation: ValidRow's, again for a flying pixel.
-      const double z_measured = outcome == DepthPixelFate::kFlyingPixel
-                                    ? measure(z, n_row[c], s_row[c])
-                                    : measured_row[c];
-      // 4. Validity.
+      const double z_measured =
+          measure(z_near + (u - p_drop) / p_fly * (z_far - z_near), n_row[c], s_row[c]);
+      DepthPixelFate outcome = DepthPixelFate::kFlyingPixel;
       if (f_row[c] == std::uint8_t(DepthPixelFate::kLeftBand) ||
           f_row[c] == std::uint8_t(DepthPixelFate::kOutsideDepthView)) {  // ValidRow's tests
         outcome = static_cast<DepthPixelFate>(f_row[c]);
-      } else if (outcome == DepthPixelFate::kFlyingPixel &&
-                 !(z_measured >= min_range && z_measured <= max_range)) {
+      } else if (!(z_measured >= min_range && z_measured <= max_range)) {
         outcome = DepthPixelFate::kOutOfRange;
       }
       f_row[c] = std::uint8_t(outcome);
