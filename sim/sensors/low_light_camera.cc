@@ -143,7 +143,8 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
     const int first_shown = output_curve[first], last_shown = output_curve[last];
     std::vector<double> shown_pmf(last_shown - first_shown + 1, 0.0);
     for (int dn = first; dn <= last; ++dn) shown_pmf[output_curve[dn] - first_shown] += pmf[dn];
-    shown_tables_[code] = AppendAliasTable(shown_pmf, static_cast<std::uint32_t>(first_shown));
+    shown_tables_[code] =
+        AppendAliasTable(shown_pmf, static_cast<std::uint32_t>(first_shown), shown_entries_);
     // Stage 2: the DN given each shown code (a code no DN reaches has probability 0 and is never
     // drawn; it gets a table of one value all the same).
     dn_table_base_[code] = static_cast<std::uint32_t>(dn_tables_.size());
@@ -153,13 +154,15 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
       std::vector<double> given;
       for (; dn <= last && output_curve[dn] == shown; ++dn) given.push_back(pmf[dn]);
       if (given.empty()) given.push_back(1.0);
-      dn_tables_.push_back(AppendAliasTable(given, static_cast<std::uint32_t>(run_start)));
+      dn_tables_.push_back(
+          AppendAliasTable(given, static_cast<std::uint32_t>(run_start), dn_entries_));
     }
   }
 }
 
 LowLightCamera::AliasTable LowLightCamera::AppendAliasTable(const std::vector<double>& pmf,
-                                                            std::uint32_t first) {
+                                                            std::uint32_t first,
+                                                            std::vector<AliasEntry>& entries) {
   // Vose's alias method.
   const int n = static_cast<int>(pmf.size());
   double total = 0.0;
@@ -174,24 +177,24 @@ LowLightCamera::AliasTable LowLightCamera::AppendAliasTable(const std::vector<do
   }
   // Entries left on either list at the end hold probability 1 up to rounding: they keep
   // themselves (alias = self, so the coin does not matter).
-  std::vector<AliasEntry> entries(n);
-  for (int i = 0; i < n; ++i) entries[i] = (kKeepAll << 12) | static_cast<std::uint32_t>(i);
+  std::vector<AliasEntry> table_entries(n);
+  for (int i = 0; i < n; ++i) table_entries[i] = (kKeepAll << 12) | static_cast<std::uint32_t>(i);
   while (!small.empty() && !large.empty()) {
     const int s = small.back();
     small.pop_back();
     const int l = large.back();
     const auto keep = static_cast<std::uint32_t>(
         std::min(std::floor(scaled[s] * 0x1.0p20 + 0.5), double(kKeepAll)));
-    entries[s] = (keep << 12) | static_cast<std::uint32_t>(l);
+    table_entries[s] = (keep << 12) | static_cast<std::uint32_t>(l);
     scaled[l] -= 1.0 - scaled[s];
     if (scaled[l] < 1.0) {
       large.pop_back();
       small.push_back(l);
     }
   }
-  const AliasTable table{static_cast<std::uint32_t>(entries_.size()),
+  const AliasTable table{static_cast<std::uint32_t>(entries.size()),
                          static_cast<std::uint32_t>(n), first};
-  entries_.insert(entries_.end(), entries.begin(), entries.end());
+  entries.insert(entries.end(), table_entries.begin(), table_entries.end());
   return table;
 }
 
@@ -233,12 +236,13 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
   // alias its state and force it through memory on every draw.
   RandomStream local = stream;
   const AliasTable* shown_tables = shown_tables_.data();
+  const AliasEntry* shown_entries = shown_entries_.data();
+  const AliasEntry* dn_entries = dn_entries_.data();
   const AliasTable* dn_tables = dn_tables_.data();
   const std::uint32_t* dn_table_base = dn_table_base_.data();
-  const AliasEntry* entries = entries_.data();
-  // One value of `table` from 32 random bits r: entry floor(r n / 2^32), coin the low 32 bits
-  // of r n.
-  const auto draw = [entries](const AliasTable& table, std::uint32_t bits) {
+  // One value of `table` (in `entries`) from 32 random bits r: entry floor(r n / 2^32), coin
+  // the low 32 bits of r n.
+  const auto draw = [](const AliasEntry* entries, const AliasTable& table, std::uint32_t bits) {
     const std::uint64_t scaled = static_cast<std::uint64_t>(bits) * table.support;
     const auto i = static_cast<std::uint32_t>(scaled >> 32);
     const AliasEntry entry = entries[table.entry_offset + i];
@@ -252,7 +256,7 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
   const auto draw_dn = [&](std::uint8_t code, std::uint32_t shown, std::uint32_t bits) {
     const AliasTable& table =
         dn_tables[dn_table_base[code] + shown - shown_tables[code].first];
-    return static_cast<std::uint16_t>(draw(table, bits));
+    return static_cast<std::uint16_t>(draw(dn_entries, table, bits));
   };
   // The row loop with and without the raw image: a branch per value would cost more than the
   // draw it saves.
@@ -264,8 +268,8 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
       int i = 0;
       for (; i + 1 < values_per_row; i += 2) {
         const std::uint64_t bits = local.NextU64();
-        const std::uint32_t a = draw(shown_tables[in[i]], static_cast<std::uint32_t>(bits));
-        const std::uint32_t b = draw(shown_tables[in[i + 1]], static_cast<std::uint32_t>(bits >> 32));
+        const std::uint32_t a = draw(shown_entries, shown_tables[in[i]], static_cast<std::uint32_t>(bits));
+        const std::uint32_t b = draw(shown_entries, shown_tables[in[i + 1]], static_cast<std::uint32_t>(bits >> 32));
         shown[i] = static_cast<std::uint8_t>(a);
         shown[i + 1] = static_cast<std::uint8_t>(b);
         if constexpr (decltype(keep_raw)::value) {
@@ -276,7 +280,7 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
       }
       if (i < values_per_row) {
         const std::uint32_t a =
-            draw(shown_tables[in[i]], static_cast<std::uint32_t>(local.NextU64()));
+            draw(shown_entries, shown_tables[in[i]], static_cast<std::uint32_t>(local.NextU64()));
         shown[i] = static_cast<std::uint8_t>(a);
         if constexpr (decltype(keep_raw)::value) {
           raw[i] = draw_dn(in[i], a, static_cast<std::uint32_t>(dn_stream.NextU64()));

@@ -82,7 +82,7 @@ class LowLightCamera {
   /// 12-bit ADC has at most 4096 values.
   using AliasEntry = std::uint32_t;
   struct AliasTable {
-    std::uint32_t entry_offset = 0;  ///< its first entry in entries_
+    std::uint32_t entry_offset = 0;  ///< its first entry in its stage's entries
     std::uint32_t support = 0;       ///< the values from `first` on, the table's size
     std::uint32_t first = 0;         ///< smallest value with non-zero probability
   };
@@ -92,8 +92,10 @@ class LowLightCamera {
     std::uint32_t support = 0;
     std::uint32_t first_dn = 0;
   };
-  /// Appends the alias table of `pmf` over first .. first + pmf.size() - 1 (normalised here).
-  AliasTable AppendAliasTable(const std::vector<double>& pmf, std::uint32_t first);
+  /// Appends to `entries` the alias table of `pmf` over first .. first + pmf.size() - 1
+  /// (normalised here).
+  static AliasTable AppendAliasTable(const std::vector<double>& pmf, std::uint32_t first,
+                                     std::vector<AliasEntry>& entries);
   /// Apply's draws into `bgr` and, when `raw_dn` is not null, the raw image.
   void Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv::Mat* raw_dn,
             cv::Mat& bgr) const;
@@ -107,7 +109,8 @@ class LowLightCamera {
   /// shown_tables_[v].first].
   std::vector<AliasTable> dn_tables_;
   std::array<std::uint32_t, 256> dn_table_base_{};
-  std::vector<AliasEntry> entries_;  ///< every table's entries
+  /// Each stage's entries: the shown codes' tables side by side, as a frame reads them.
+  std::vector<AliasEntry> shown_entries_, dn_entries_;
 };
 
 }  // namespace dve
