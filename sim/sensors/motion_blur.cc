@@ -183,7 +183,8 @@ SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_
 /// uniform in time, from the sums along its major axis. The lines it crosses split it into
 /// runs; a wide path's mean is the sum of the runs' exact integrals over d_along, a narrow
 /// one's the runs' middle pixels weighted by their share of the path.
-LanesF MeanAlongPath(const LineSums& sums, const RowPaths& paths, int c) {
+[[gnu::always_inline]] inline LanesF MeanAlongPath(const LineSums& sums, const RowPaths& paths,
+                                                  int c) {
   const int last_line = sums.last_line;
   const auto line_of = [last_line](float s) {  // nearest line, clamped like the pixels
     return std::clamp(static_cast<int>(s + 0.5f), 0, last_line);
@@ -217,6 +218,18 @@ LanesF MeanAlongPath(const LineSums& sums, const RowPaths& paths, int c) {
   return mean + (1.0f - share) * middle_pixel(last, share, 1.0f);
 }
 
+/// MeanAlongPath as a call, for the loop where it is the rare case: inlined there as well, it
+/// would crowd the common case's registers.
+[[gnu::noinline]] LanesF MeanAlongPathCall(const LineSums& sums, const RowPaths& paths, int c) {
+  return MeanAlongPath(sums, paths, c);
+}
+
+/// How many of a row's paths run along the columns, and how many cross a line.
+struct PathCounts {
+  int vertical = 0;
+  int crossing = 0;
+};
+
 /// The motion field of one frame (ImageVelocity in single precision, unrolled so that it
 /// vectorises: float keeps the positions to 1e-4 px).
 class ImageMotion {
@@ -230,9 +243,9 @@ class ImageMotion {
 
   /// The paths of row r (normalised y `y`, true depths `z_row`, normalised x of the columns
   /// `xs`), which start `lead` seconds before the frame's time [s]; `buffer` holds 7 cols
-  /// floats. `vertical_count` receives the number of paths along the columns.
+  /// floats. `counts` receives how many paths run along the columns and how many cross lines.
   RowPaths FillRow(const float* xs, float y, const float* z_row, int r, float lead, int cols,
-                   float* buffer, int& vertical_count) const {
+                   float* buffer, PathCounts& counts) const {
     float* const along = buffer;
     float* const across = along + cols;
     float* const d_along = across + cols;
@@ -240,8 +253,8 @@ class ImageMotion {
     float* const along_per_across = d_across + cols;
     float* const inv_d_along = along_per_across + cols;
     float* const vertical = inv_d_along + cols;
-    vertical_count = FillPaths(xs, y, z_row, r, lead, cols, along, across, d_along, d_across,
-                               along_per_across, inv_d_along, vertical);
+    counts = FillPaths(xs, y, z_row, r, lead, cols, along, across, d_along, d_across,
+                       along_per_across, inv_d_along, vertical);
     return {along, across, d_along, d_across, along_per_across, inv_d_along, vertical};
   }
 
@@ -249,14 +262,14 @@ class ImageMotion {
   /// FillRow's loop: branch-free (every division is done, unwanted results are selected
   /// away) and with pointers that alias nothing else, so that it vectorises.
   DVE_VECTOR_CLONES
-  int FillPaths(const float* __restrict xs, float y, const float* __restrict z_row, int r,
+  PathCounts FillPaths(const float* __restrict xs, float y, const float* __restrict z_row, int r,
                 float lead, int cols, float* __restrict along_out, float* __restrict across_out,
                 float* __restrict d_along_out, float* __restrict d_across_out,
                 float* __restrict along_per_across_out, float* __restrict inv_d_along_out,
                 float* __restrict vertical_out) const {
     const float fx = fx_, fy = fy_, exposure = exposure_;
     const float vx = v_.x(), vy = v_.y(), vz = v_.z(), wx = w_.x(), wy = w_.y(), wz = w_.z();
-    int vertical_count = 0;
+    int vertical_count = 0, crossing_count = 0;
     for (int c = 0; c < cols; ++c) {
       const float x = xs[c], z = z_row[c];
       const float inv_z = z > 0.0f ? 1.0f / std::max(kMinDepth, z) : 0.0f;
@@ -280,8 +293,10 @@ class ImageMotion {
       inv_d_along_out[c] = std::fabs(ds) >= kExactLengthPx ? 1.0f / ds : 0.0f;
       vertical_out[c] = vertical ? 1.0f : 0.0f;
       vertical_count += vertical;
+      // (Unclamped to the image: a count to choose a loop by, not a position.)
+      crossing_count += static_cast<int>(t + 0.5f) != static_cast<int>(t + dt + 0.5f);
     }
-    return vertical_count;
+    return {vertical_count, crossing_count};
   }
 
   float fx_, fy_;
@@ -377,37 +392,40 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
   for (int r = 0; r < rows; ++r) {
     // The path runs from q - flow (row_time - T/2) to q - flow (row_time + T/2).
     const double row_time = (r - 0.5 * (rows - 1)) * timing.row_readout_s;
-    int vertical_count = 0;
+    PathCounts counts;
     const RowPaths paths = motion.FillRow(
         scratch.xs.data(), static_cast<float>((r - k.cy) / k.fy), true_depth.ptr<float>(r), r,
         static_cast<float>(0.5 * timing.exposure_s - row_time), cols, scratch.paths.data(),
-        vertical_count);
-    if (vertical_count > 0 && !have_column_sums) {
+        counts);
+    if (counts.vertical > 0 && !have_column_sums) {
       column_sums = BuildColumnSums(render_bgr, scratch.column_knots);
       have_column_sums = true;
     }
+    std::uint8_t* o = out.ptr<std::uint8_t>(r);
+    // A row with paths down the columns, or whose paths mostly cross lines (a camera that
+    // pitches), goes path by path.
+    if (counts.vertical > 0 || 4 * counts.crossing > cols) {
+      for (int c = 0; c < cols; ++c) {
+        const LineSums& sums = paths.vertical[c] != 0.0f ? column_sums : row_sums;
+        const LanesF mean = MeanAlongPath(sums, paths, c);
+        c + 1 < cols ? StorePixel<true>(mean, o + 3 * c) : StorePixel<false>(mean, o + 3 * c);
+      }
+      continue;
+    }
+    // All paths along the rows, most on one line (the usual case): the ends of the one-line
+    // paths are found for the whole row at once.
     const SingleRuns runs = FillSingleRuns(paths, cols, rows, scratch.run_ints.data(),
                                            scratch.run_floats.data());
-    // A row whose paths all run along the rows (the usual case) has its own loop, without
-    // the choice of sums per pixel.
-    const auto mean = [&](int c, auto all_along_rows) {
-      const LineSums& sums =
-          all_along_rows || paths.vertical[c] == 0.0f ? row_sums : column_sums;
-      if (runs.single[c] == 0) return MeanAlongPath(sums, paths, c);
+    const auto mean = [&](int c) {
+      if (runs.single[c] == 0) return MeanAlongPathCall(row_sums, paths, c);
       PathIntegral integral;  // MeanAlongPath's wide case with one run, its ends known
-      integral.AddRun(sums, sums.Line(runs.line[c]), {runs.start_i[c], runs.start_f[c]},
+      integral.AddRun(row_sums, row_sums.Line(runs.line[c]), {runs.start_i[c], runs.start_f[c]},
                       {runs.end_i[c], runs.end_f[c]});
       return integral.Sum() * paths.inv_d_along[c];
     };
-    const auto store_row = [&](auto all_along_rows) {
-      std::uint8_t* o = out.ptr<std::uint8_t>(r);
-      for (int c = 0; c + 1 < cols; ++c) StorePixel<true>(mean(c, all_along_rows), o + 3 * c);
-      StorePixel<false>(mean(cols - 1, all_along_rows), o + 3 * (cols - 1));
-    };
-    if (vertical_count == 0) {
-      store_row(std::true_type{});
-    } else {
-      store_row(std::false_type{});
+    for (int c = 0; c < cols; ++c) {
+      const LanesF m = mean(c);
+      c + 1 < cols ? StorePixel<true>(m, o + 3 * c) : StorePixel<false>(m, o + 3 * c);
     }
   }
 }
