@@ -234,24 +234,22 @@ struct Scratch {
 /// For pixel c of a row: the dot product of the surface normal with the pixel's ray, and the
 /// product of their squared norms. The normal is the cross product of the chords between the
 /// back-projected left/right and up/down neighbours.
-template <class T>
 struct NormalAndRay {
-  T dot = 0;
-  T norms_sq = 0;
+  float dot = 0.0f;
+  float norms_sq = 0.0f;
 };
-template <class T>
-inline NormalAndRay<T> SurfaceNormalAndRay(const float* z_up, const float* z_row,
-                                           const float* z_down, const T* xs, T yu, T yc, T yd,
-                                           int c) {
-  const T zl = z_row[c - 1], zr = z_row[c + 1], zu = z_up[c], zd = z_down[c];
-  const T xl = xs[c - 1], xr = xs[c + 1], xc = xs[c];
-  const T au_x = xr * zr - xl * zl, au_y = yc * (zr - zl), au_z = zr - zl;
-  const T av_x = xc * (zd - zu), av_y = yd * zd - yu * zu, av_z = zd - zu;
-  const T n_x = au_y * av_z - au_z * av_y;
-  const T n_y = au_z * av_x - au_x * av_z;
-  const T n_z = au_x * av_y - au_y * av_x;
+inline NormalAndRay SurfaceNormalAndRay(const float* z_up, const float* z_row,
+                                        const float* z_down, const float* xs, float yu, float yc,
+                                        float yd, int c) {
+  const float zl = z_row[c - 1], zr = z_row[c + 1], zu = z_up[c], zd = z_down[c];
+  const float xl = xs[c - 1], xr = xs[c + 1], xc = xs[c];
+  const float au_x = xr * zr - xl * zl, au_y = yc * (zr - zl), au_z = zr - zl;
+  const float av_x = xc * (zd - zu), av_y = yd * zd - yu * zu, av_z = zd - zu;
+  const float n_x = au_y * av_z - au_z * av_y;
+  const float n_y = au_z * av_x - au_x * av_z;
+  const float n_z = au_x * av_y - au_y * av_x;
   return {n_x * xc + n_y * yc + n_z,
-          (n_x * n_x + n_y * n_y + n_z * n_z) * (xc * xc + yc * yc + T(1))};
+          (n_x * n_x + n_y * n_y + n_z * n_z) * (xc * xc + yc * yc + 1.0f)};
 }
 
 /// Step 2 for the inner pixels 1 .. n-2 of one row, branch-free so that it vectorises:
@@ -266,7 +264,7 @@ DVE_VECTOR_CLONES
 void GrazingRow(const float* z_up, const float* z_row, const float* z_down, const float* xs,
                 float yu, float yc, float yd, float cos_start_sq, int n, float* out) {
   for (int c = 1; c + 1 < n; ++c) {
-    const NormalAndRay<float> nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
+    const NormalAndRay nr = SurfaceNormalAndRay(z_up, z_row, z_down, xs, yu, yc, yd, c);
     out[c] = nr.dot * nr.dot / (cos_start_sq * nr.norms_sq);
   }
 }
@@ -299,7 +297,7 @@ void NeighbourhoodRangeRow(const float* z_up, const float* z_row, const float* z
 }
 
 /// The first index >= c below n whose flag is set, else n. Skips eight clear flags at a time:
-/// most pixels have no artefact, and a branch per pixel would cost more than the pass above.
+/// few pixels are flagged, and a branch per pixel would cost more than the passes that flag.
 inline int NextFlagged(const std::uint8_t* flags, int c, int n) {
   for (; c + 8 <= n; c += 8) {
     std::uint64_t word;
@@ -407,10 +405,10 @@ void ArtefactRow(const ArtefactInputs& in, int n, std::int32_t* artefact) {
 DVE_VECTOR_CLONES
 void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std::uint8_t* fate,
                            std::uint8_t* flying) {
-  for (int c = 0; c < n; ++c) {
-    const bool removed = (artefact[c] == kDropout) | (artefact[c] == kHole);
-    out[c] = removed ? 0.0f : out[c];
-  }
+  const auto removed = [artefact](int c) {
+    return (artefact[c] == kDropout) | (artefact[c] == kHole);
+  };
+  for (int c = 0; c < n; ++c) out[c] = removed(c) ? 0.0f : out[c];
   for (int c = 0; c < n; ++c) {
     const std::uint8_t prior = fate[c];
     const bool unseen = (prior == std::uint8_t(DepthPixelFate::kLeftBand)) |
@@ -418,8 +416,7 @@ void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std:
     const std::uint8_t removed_as = artefact[c] == kDropout
                                         ? std::uint8_t(DepthPixelFate::kEdgeDropout)
                                         : std::uint8_t(DepthPixelFate::kGrazingHole);
-    const bool removed = (artefact[c] == kDropout) | (artefact[c] == kHole);
-    fate[c] = removed & !unseen ? removed_as : prior;
+    fate[c] = removed(c) & !unseen ? removed_as : prior;
     flying[c] = static_cast<std::uint8_t>(artefact[c] == kFlying);
   }
 }
@@ -434,8 +431,8 @@ void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std:
 /// plane, a pixel apart, never cover each other unless the right imager sees the plane beyond
 /// 75 deg from its ray, where grazing holes take most of it.
 /// `right_x`, `covered_from`: scratch of n floats each. Sets fate and output of the hidden
-/// pixels with a return. The left imager's own occlusion (the registration hole) lies inside this shadow:
-/// its shift c is smaller than c - B in magnitude, in the same direction.
+/// pixels with a return. The left imager's own occlusion (the registration hole) lies inside
+/// this shadow: its shift c is smaller than c - B in magnitude, in the same direction.
 DVE_VECTOR_CLONES
 void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
                   float* right_x, float* covered_from, float* out, std::uint8_t* fate) {

@@ -268,8 +268,10 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
       int i = 0;
       for (; i + 1 < values_per_row; i += 2) {
         const std::uint64_t bits = local.NextU64();
-        const std::uint32_t a = draw(shown_entries, shown_tables[in[i]], static_cast<std::uint32_t>(bits));
-        const std::uint32_t b = draw(shown_entries, shown_tables[in[i + 1]], static_cast<std::uint32_t>(bits >> 32));
+        const std::uint32_t a =
+            draw(shown_entries, shown_tables[in[i]], static_cast<std::uint32_t>(bits));
+        const std::uint32_t b =
+            draw(shown_entries, shown_tables[in[i + 1]], static_cast<std::uint32_t>(bits >> 32));
         shown[i] = static_cast<std::uint8_t>(a);
         shown[i + 1] = static_cast<std::uint8_t>(b);
         if constexpr (decltype(keep_raw)::value) {

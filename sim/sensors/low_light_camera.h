@@ -49,11 +49,12 @@ struct CameraImage {
 ///   2. the distribution of the DN given the shown code, per render value and shown code.
 /// Every value draws its shown code from 32 random bits r of `stream`: the entry is
 /// floor(r n / 2^32) of the table's n, the low 32 bits of r n are the coin (compared at 20
-/// bits). Apply then draws the DN in the same way from a stream seeded by the frame's first
-/// word, which ApplyShown skips: both leave `stream` at the same place and show the same image.
-/// The shown codes' tables hold a 4-byte entry per code of the support (about a tenth of its
-/// DN), so that the tables of a bright image stay in the core's cache. All three channels share
-/// the sensor constants. Apply is a pure function of (render, config, stream).
+/// bits). Apply then draws each DN in the same way from a stream seeded by the frame's first
+/// word; ApplyShown takes that word too but draws no DN, so both leave `stream` at the same
+/// place and show the same image. The shown codes' tables hold a 4-byte entry per code of the
+/// support (for the default camera 25,000 entries in all, against 462,000 DN), so that the
+/// tables a bright frame reads stay in the core's cache. All three channels share the sensor
+/// constants. Apply is a pure function of (render, config, stream).
 class LowLightCamera {
  public:
   /// `light_level`: the scene light factor the render leaves out (OnboardCamera::light_level).
