@@ -223,7 +223,6 @@ TEST(D435DepthTest, StaticErrorIsTheSameInEveryFrameOfAUnit) {
   config.disparity_step_px = 0.0;
   const CameraIntrinsics k = Colour640x480();
   const D435DepthModel unit(config, k, RandomStream(30, "depth_unit"));
-  const D435DepthModel other(config, k, RandomStream(31, "depth_unit"));
   const double z = 2.0;
   const double fb = config.stereo_focal_px * config.baseline_m;
   // Disparity error of a frame: f B / z_measured, back through the unit's scale error.
@@ -242,12 +241,10 @@ TEST(D435DepthTest, StaticErrorIsTheSameInEveryFrameOfAUnit) {
   };
   const auto [e1, valid1] = disparity_error(unit, "depth");
   const auto [e2, valid2] = disparity_error(unit, "depth_2");
-  const auto [e3, valid3] = disparity_error(other, "depth_2");
-  cv::Mat valid = valid1 & valid2 & valid3;
-  const cv::Mat s1 = unit.static_disparity_px(), s3 = other.static_disparity_px();
-  cv::Mat s1_64, s3_64;
+  cv::Mat valid = valid1 & valid2;
+  const cv::Mat s1 = unit.static_disparity_px();
+  cv::Mat s1_64;
   s1.convertTo(s1_64, CV_64F);
-  s3.convertTo(s3_64, CV_64F);
   const double static_variance = cv::mean(s1_64.mul(s1_64), valid)[0];
   // Frame to frame, the same unit's errors share the static field: their covariance is its
   // variance. The temporal parts (0.08 px, independent between frames, ~10000 independent
@@ -261,9 +258,21 @@ TEST(D435DepthTest, StaticErrorIsTheSameInEveryFrameOfAUnit) {
   cv::Scalar mean_d, sd_d;
   cv::meanStdDev(e1 - e2, mean_d, sd_d, valid);
   EXPECT_NEAR(sd_d[0] * sd_d[0], 2.0 * 0.08 * 0.08, 0.1 * 2.0 * 0.08 * 0.08);
-  // Another unit has another field: the covariance of its errors with this unit's is near 0
-  // (the two smooth fields have only a few dozen independent blobs, so allow a third).
-  EXPECT_LT(std::abs(cv::mean(e1.mul(e3), valid)[0]), 0.35 * static_variance);
+  // Another unit has another field: the covariance of its errors with this unit's is near 0.
+  // Two smooth fields have only a few dozen independent blobs, so one pair's covariance
+  // scatters by about a sixth of the variance (one pair against a bound of a third failed
+  // for one draw of the noise): the mean over 24 other units is taken, whose scatter is
+  // 0.035 of the variance.
+  constexpr int kOtherUnits = 24;
+  double cross_covariance = 0.0;
+  for (int seed = 31; seed < 31 + kOtherUnits; ++seed) {
+    const D435DepthModel other(config, k, RandomStream(seed, "depth_unit"));
+    const auto [e3, valid3] = disparity_error(other, "depth_2");
+    const double pair = cv::mean(e1.mul(e3), valid1 & valid3)[0];
+    cross_covariance += pair / kOtherUnits;
+  }
+  std::printf("mean covariance with %d other units %.3g px^2\n", kOtherUnits, cross_covariance);
+  EXPECT_LT(std::abs(cross_covariance), 0.25 * static_variance);
   // The field has the configured spread (a few dozen blobs: within a factor of 2).
   EXPECT_GT(std::sqrt(static_variance), 0.5 * config.static_disparity_sigma_px);
   EXPECT_LT(std::sqrt(static_variance), 2.0 * config.static_disparity_sigma_px);
