@@ -142,6 +142,8 @@ struct SingleRuns {
   const float* end_f;
 };
 
+/// FillSingleRuns' loop over RowPaths' arrays (pointers that alias nothing, so that it
+/// vectorises).
 DVE_VECTOR_CLONES
 void FillSingleRunsLoop(const float* __restrict along, const float* __restrict across,
                         const float* __restrict d_along, const float* __restrict d_across,
@@ -262,11 +264,11 @@ class ImageMotion {
   /// FillRow's loop: branch-free (every division is done, unwanted results are selected
   /// away) and with pointers that alias nothing else, so that it vectorises.
   DVE_VECTOR_CLONES
-  PathCounts FillPaths(const float* __restrict xs, float y, const float* __restrict z_row, int r,
-                float lead, int cols, float* __restrict along_out, float* __restrict across_out,
-                float* __restrict d_along_out, float* __restrict d_across_out,
-                float* __restrict along_per_across_out, float* __restrict inv_d_along_out,
-                float* __restrict vertical_out) const {
+  PathCounts FillPaths(const float* __restrict xs, float y, const float* __restrict z_row,
+                       int r, float lead, int cols, float* __restrict along_out,
+                       float* __restrict across_out, float* __restrict d_along_out,
+                       float* __restrict d_across_out, float* __restrict along_per_across_out,
+                       float* __restrict inv_d_along_out, float* __restrict vertical_out) const {
     const float fx = fx_, fy = fy_, exposure = exposure_;
     const float vx = v_.x(), vy = v_.y(), vz = v_.z(), wx = w_.x(), wy = w_.y(), wz = w_.z();
     int vertical_count = 0, crossing_count = 0;
