@@ -196,13 +196,15 @@ SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_
   const int first = line_of(t0), last = line_of(t0 + dt);
   if (paths.inv_d_along[c] != 0.0f) {
     PathIntegral integral;
-    float s = s0;
+    // A run ends where the next begins: each crossing's position on a line is found once.
+    LinePosition start = At(s0, sums.length);
     for (int k = first; k < last; ++k) {  // the run on line k ends where it crosses k + 1/2
-      const float s_next = s0 + (k + 0.5f - t0) * paths.along_per_across[c];
-      integral.AddRun(sums, sums.Line(k), s, s_next);
-      s = s_next;
+      const LinePosition end =
+          At(s0 + (k + 0.5f - t0) * paths.along_per_across[c], sums.length);
+      integral.AddRun(sums, sums.Line(k), start, end);
+      start = end;
     }
-    integral.AddRun(sums, sums.Line(last), s, s0 + ds);
+    integral.AddRun(sums, sums.Line(last), start, At(s0 + ds, sums.length));
     return integral.Sum() * paths.inv_d_along[c];
   }
   const auto middle_pixel = [&sums, s0, ds](int k, float share0, float share1) {
