@@ -90,28 +90,25 @@ DVE_VECTOR_CLONES void WordsToUnitUniforms(const std::uint16_t* words, std::size
   }
 }
 
-/// Fills `count` floats with independent zero-mean, unit-variance uniforms, four from each
-/// 64-bit output (16 bits each, the low ones first). The engine's outputs are collected a
-/// block at a time and converted together.
-void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
-  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
-                "a draw's 16-bit words are read from memory, low word first");
-  constexpr std::size_t kBlockWords = 1024;
-  std::uint64_t bits[kBlockWords / 4];
-  std::uint16_t words[kBlockWords];
-  for (std::size_t done = 0; done < count; done += kBlockWords) {
-    const std::size_t n = std::min(kBlockWords, count - done);
-    for (std::size_t i = 0; i < (n + 3) / 4; ++i) bits[i] = stream.NextU64();
-    std::memcpy(words, bits, n * sizeof words[0]);
-    WordsToUnitUniforms(words, n, out + done);
-  }
-}
-
 /// Fills `count` 16-bit words from `stream`, four from each 64-bit output (the low ones first).
 void FillWords(std::uint16_t* out, std::size_t count, RandomStream& stream) {
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+                "a draw's 16-bit words are read from memory, low word first");
   for (std::size_t done = 0; done < count; done += 4) {
     const std::uint64_t bits = stream.NextU64();
     std::memcpy(out + done, &bits, std::min<std::size_t>(4, count - done) * sizeof out[0]);
+  }
+}
+
+/// Fills `count` floats with independent zero-mean, unit-variance uniforms, one from each
+/// 16-bit word (FillWords), a block of words at a time.
+void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
+  constexpr std::size_t kBlockWords = 1024;
+  std::uint16_t words[kBlockWords];
+  for (std::size_t done = 0; done < count; done += kBlockWords) {
+    const std::size_t n = std::min(kBlockWords, count - done);
+    FillWords(words, n, stream);
+    WordsToUnitUniforms(words, n, out + done);
   }
 }
 
