@@ -413,7 +413,7 @@ void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std:
     const std::uint8_t removed_as = artefact[c] == kDropout
                                         ? std::uint8_t(DepthPixelFate::kEdgeDropout)
                                         : std::uint8_t(DepthPixelFate::kGrazingHole);
-    fate[c] = removed(c) & !unseen ? removed_as : prior;
+    fate[c] = (removed(c) & !unseen) ? removed_as : prior;
     flying[c] = static_cast<std::uint8_t>(artefact[c] == kFlying);
   }
 }
