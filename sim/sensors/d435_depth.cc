@@ -355,6 +355,13 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
   }
 }
 
+/// Whether ValidRow found the pixel unseen by the depth imagers (left band, outside the left
+/// imager's view): an artefact then leaves its fate and its depth 0 as they are.
+inline bool Unseen(std::uint8_t fate) {
+  return (fate == std::uint8_t(DepthPixelFate::kLeftBand)) |
+         (fate == std::uint8_t(DepthPixelFate::kOutsideDepthView));
+}
+
 /// What steps 1 and 2 do to one pixel.
 enum Artefact : std::int32_t { kNoArtefact = 0, kDropout = 1, kHole = 2, kFlying = 3 };
 
@@ -408,12 +415,10 @@ void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std:
   for (int c = 0; c < n; ++c) out[c] = removed(c) ? 0.0f : out[c];
   for (int c = 0; c < n; ++c) {
     const std::uint8_t prior = fate[c];
-    const bool unseen = (prior == std::uint8_t(DepthPixelFate::kLeftBand)) |
-                        (prior == std::uint8_t(DepthPixelFate::kOutsideDepthView));
     const std::uint8_t removed_as = artefact[c] == kDropout
                                         ? std::uint8_t(DepthPixelFate::kEdgeDropout)
                                         : std::uint8_t(DepthPixelFate::kGrazingHole);
-    fate[c] = (removed(c) & !unseen) ? removed_as : prior;
+    fate[c] = (removed(c) & !Unseen(prior)) ? removed_as : prior;
     flying[c] = static_cast<std::uint8_t>(artefact[c] == kFlying);
   }
 }
@@ -617,8 +622,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
       const double z_measured =
           measure(z_near + (u - p_drop) / p_fly * (z_far - z_near), n_row[c], s_row[c]);
       DepthPixelFate outcome = DepthPixelFate::kFlyingPixel;
-      if (f_row[c] == std::uint8_t(DepthPixelFate::kLeftBand) ||
-          f_row[c] == std::uint8_t(DepthPixelFate::kOutsideDepthView)) {  // ValidRow's tests
+      if (Unseen(f_row[c])) {
         outcome = static_cast<DepthPixelFate>(f_row[c]);
       } else if (!(z_measured >= min_range && z_measured <= max_range)) {
         outcome = DepthPixelFate::kOutOfRange;

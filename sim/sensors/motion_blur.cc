@@ -97,6 +97,11 @@ inline LinePosition At(float s, int length) {
   return {i, x - static_cast<float>(i)};
 }
 
+/// The line nearest position t [px] across the lines, clamped like the pixels.
+inline int LineOf(float t, int last_line) {
+  return std::clamp(static_cast<int>(t + 0.5f), 0, last_line);
+}
+
 /// The integral of the render along a path, as an exact integer part (whole pixels) and the
 /// float fractions of the end pixels of each run.
 struct PathIntegral {
@@ -156,16 +161,13 @@ void FillSingleRunsLoop(const float* __restrict along, const float* __restrict a
     const bool columns = vertical[c] != 0.0f;
     const int length = columns ? rows : cols;
     const int last_line = columns ? cols - 1 : rows - 1;
-    const int first = std::clamp(static_cast<int>(across[c] + 0.5f), 0, last_line);
-    const int last = std::clamp(static_cast<int>((across[c] + d_across[c]) + 0.5f), 0, last_line);
+    const int first = LineOf(across[c], last_line);
+    const int last = LineOf(across[c] + d_across[c], last_line);
     single[c] = (first == last) & (inv_d_along[c] != 0.0f);
     line[c] = first;
-    // At(s0) and At(s0 + ds), written out.
-    const float x0 = along[c] + 0.5f, x1 = (along[c] + d_along[c]) + 0.5f;
-    const int i0 = std::clamp(static_cast<int>(x0), 0, length - 1);
-    const int i1 = std::clamp(static_cast<int>(x1), 0, length - 1);
-    start_i[c] = i0, start_f[c] = x0 - static_cast<float>(i0);
-    end_i[c] = i1, end_f[c] = x1 - static_cast<float>(i1);
+    const LinePosition start = At(along[c], length), end = At(along[c] + d_along[c], length);
+    start_i[c] = start.i, start_f[c] = start.f;
+    end_i[c] = end.i, end_f[c] = end.f;
   }
 }
 
@@ -187,13 +189,9 @@ SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_
 /// one's the runs' middle pixels weighted by their share of the path.
 [[gnu::always_inline]] inline LanesF MeanAlongPath(const LineSums& sums, const RowPaths& paths,
                                                   int c) {
-  const int last_line = sums.last_line;
-  const auto line_of = [last_line](float s) {  // nearest line, clamped like the pixels
-    return std::clamp(static_cast<int>(s + 0.5f), 0, last_line);
-  };
   const float s0 = paths.along[c], t0 = paths.across[c];
   const float ds = paths.d_along[c], dt = paths.d_across[c];
-  const int first = line_of(t0), last = line_of(t0 + dt);
+  const int first = LineOf(t0, sums.last_line), last = LineOf(t0 + dt, sums.last_line);
   if (paths.inv_d_along[c] != 0.0f) {
     PathIntegral integral;
     // A run ends where the next begins: each crossing's position on a line is found once.
