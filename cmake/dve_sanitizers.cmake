@@ -15,8 +15,13 @@ if(DVE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   # What every process of the sanitized tests runs with (dve_test sets it on each test). Leak
   # reports from the uninstrumented EGL/Mesa stack are suppressed by library name only.
+  # intercept_tls_get_addr=0: up to LLVM 16, the runtime's __tls_get_addr interceptor can take a
+  # dynamic TLS block (of a dlopened library) for an old glibc header and read a wild range;
+  # the leak checker's tracer then dies at exit ("Tracer caught signal 11"), now and then, with
+  # no leak found. Seen once in CI, in `dve eval-features` (stop 31).
   set(DVE_SANITIZER_ENVIRONMENT
-      "ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1"
+      "ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1:\
+intercept_tls_get_addr=0"
       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
       "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/data/sanitizers/lsan.supp")
 endif()
