@@ -45,6 +45,8 @@ class RandomStream {
   /// The derived seed of this stream, for provenance records.
   std::uint64_t seed() const { return seed_; }
   const std::string& name() const { return name_; }
+  /// The engine's state, for code that runs several engines side by side (FourLaneStream).
+  const std::array<std::uint64_t, 4>& engine_state() const { return state_; }
 
  private:
   static std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -4,6 +4,7 @@
 add_library(dve_sensors
   allan_deviation.cc
   bias_instability.cc
+  code_draws.cc
   d435_depth.cc
   imu_model.cc
   low_light_camera.cc

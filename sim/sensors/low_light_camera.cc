@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <type_traits>
 
 namespace dve {
 namespace {
@@ -145,6 +144,8 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
     for (int dn = first; dn <= last; ++dn) shown_pmf[output_curve[dn] - first_shown] += pmf[dn];
     shown_tables_[code] =
         AppendAliasTable(shown_pmf, static_cast<std::uint32_t>(first_shown), shown_entries_);
+    shown_packed_[code] = PackCodeTable(shown_tables_[code].entry_offset,
+                                        shown_tables_[code].support, shown_tables_[code].first);
     // Stage 2: the DN given each shown code (a code no DN reaches has probability 0 and is never
     // drawn; it gets a table of one value all the same).
     dn_table_base_[code] = static_cast<std::uint32_t>(dn_tables_.size());
@@ -230,72 +231,35 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
   if (raw_dn != nullptr) raw_dn->create(rendered_bgr.size(), CV_16UC3);
   bgr.create(rendered_bgr.size(), CV_8UC3);
   const int values_per_row = rendered_bgr.cols * 3;
-  // The frame's first word seeds the DN draws (stage 2), whether or not they are made.
+  // The frame's first word seeds the DN draws (stage 2), whether or not they are made, its
+  // second the shown codes' (stage 1).
   RandomStream dn_stream(stream.NextU64(), "raw_dn");
-  // A local copy of the stream can live in registers: the byte stores below could otherwise
-  // alias its state and force it through memory on every draw.
-  RandomStream local = stream;
-  const AliasTable* shown_tables = shown_tables_.data();
-  const AliasEntry* shown_entries = shown_entries_.data();
+  FourLaneStream shown_lanes(stream.NextU64());
   const AliasEntry* dn_entries = dn_entries_.data();
-  const AliasTable* dn_tables = dn_tables_.data();
-  const std::uint32_t* dn_table_base = dn_table_base_.data();
-  // One value of `table` (in `entries`) from 32 random bits r: entry floor(r n / 2^32), coin
-  // the low 32 bits of r n.
-  const auto draw = [](const AliasEntry* entries, const AliasTable& table, std::uint32_t bits) {
+  // The DN of render value `code` shown as `shown`, from 32 random bits (as DrawCodes draws).
+  const auto draw_dn = [&](std::uint8_t code, std::uint8_t shown, std::uint32_t bits) {
+    const AliasTable& table =
+        dn_tables_[dn_table_base_[code] + shown - shown_tables_[code].first];
     const std::uint64_t scaled = static_cast<std::uint64_t>(bits) * table.support;
     const auto i = static_cast<std::uint32_t>(scaled >> 32);
-    const AliasEntry entry = entries[table.entry_offset + i];
-    // Select without a branch: the coin is random, so a branch would often mispredict.
-    const std::uint32_t keep_mask =
-        0u - static_cast<std::uint32_t>((static_cast<std::uint32_t>(scaled) >> 12) < (entry >> 12));
-    const std::uint32_t alias = entry & 0xFFFu;
-    return table.first + ((i & keep_mask) | (alias & ~keep_mask));
+    const AliasEntry entry = dn_entries[table.entry_offset + i];
+    const bool keep = (static_cast<std::uint32_t>(scaled) >> 12) < (entry >> 12);
+    return static_cast<std::uint16_t>(table.first + (keep ? i : entry & 0xFFFu));
   };
-  // The DN of render value `code` shown as `shown`.
-  const auto draw_dn = [&](std::uint8_t code, std::uint32_t shown, std::uint32_t bits) {
-    const AliasTable& table =
-        dn_tables[dn_table_base[code] + shown - shown_tables[code].first];
-    return static_cast<std::uint16_t>(draw(dn_entries, table, bits));
-  };
-  // The row loop with and without the raw image: a branch per value would cost more than the
-  // draw it saves.
-  const auto rows = [&](auto keep_raw) {
-    for (int row = 0; row < rendered_bgr.rows; ++row) {
-      const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);
-      [[maybe_unused]] std::uint16_t* raw = keep_raw ? raw_dn->ptr<std::uint16_t>(row) : nullptr;
-      std::uint8_t* shown = bgr.ptr<std::uint8_t>(row);
-      int i = 0;
-      for (; i + 1 < values_per_row; i += 2) {
-        const std::uint64_t bits = local.NextU64();
-        const std::uint32_t a =
-            draw(shown_entries, shown_tables[in[i]], static_cast<std::uint32_t>(bits));
-        const std::uint32_t b =
-            draw(shown_entries, shown_tables[in[i + 1]], static_cast<std::uint32_t>(bits >> 32));
-        shown[i] = static_cast<std::uint8_t>(a);
-        shown[i + 1] = static_cast<std::uint8_t>(b);
-        if constexpr (decltype(keep_raw)::value) {
-          const std::uint64_t dn_bits = dn_stream.NextU64();
-          raw[i] = draw_dn(in[i], a, static_cast<std::uint32_t>(dn_bits));
-          raw[i + 1] = draw_dn(in[i + 1], b, static_cast<std::uint32_t>(dn_bits >> 32));
-        }
-      }
-      if (i < values_per_row) {
-        const std::uint32_t a =
-            draw(shown_entries, shown_tables[in[i]], static_cast<std::uint32_t>(local.NextU64()));
-        shown[i] = static_cast<std::uint8_t>(a);
-        if constexpr (decltype(keep_raw)::value) {
-          raw[i] = draw_dn(in[i], a, static_cast<std::uint32_t>(dn_stream.NextU64()));
-        }
+  for (int row = 0; row < rendered_bgr.rows; ++row) {
+    const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);
+    std::uint8_t* shown = bgr.ptr<std::uint8_t>(row);
+    DrawCodes(in, values_per_row, shown_packed_.data(), shown_entries_.data(), shown_lanes, shown);
+    if (raw_dn == nullptr) continue;
+    std::uint16_t* raw = raw_dn->ptr<std::uint16_t>(row);
+    for (int i = 0; i < values_per_row; i += 2) {
+      const std::uint64_t bits = dn_stream.NextU64();
+      raw[i] = draw_dn(in[i], shown[i], static_cast<std::uint32_t>(bits));
+      if (i + 1 < values_per_row) {
+        raw[i + 1] = draw_dn(in[i + 1], shown[i + 1], static_cast<std::uint32_t>(bits >> 32));
       }
     }
-  };
-  if (raw_dn != nullptr) {
-    rows(std::true_type{});
-  } else {
-    rows(std::false_type{});
   }
-  stream = local;
 }
 
 }  // namespace dve

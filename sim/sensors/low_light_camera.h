@@ -8,6 +8,7 @@
 
 #include "sim/random/random_stream.h"
 #include "sim/scenario/camera_noise_config.h"
+#include "sim/sensors/code_draws.h"
 
 /// Low-light colour camera: the EMVA 1288 linear sensor model applied to a rendered image.
 namespace dve {
@@ -47,14 +48,14 @@ struct CameraImage {
 /// and from it two stages of alias tables:
 ///   1. the distribution of the shown 8-bit code (the output curve of the DN), per render value;
 ///   2. the distribution of the DN given the shown code, per render value and shown code.
-/// Every value draws its shown code from 32 random bits r of `stream`: the entry is
-/// floor(r n / 2^32) of the table's n, the low 32 bits of r n are the coin (compared at 20
-/// bits). Apply then draws each DN in the same way from a stream seeded by the frame's first
-/// word; ApplyShown takes that word too but draws no DN, so both leave `stream` at the same
-/// place and show the same image. The shown codes' tables hold a 4-byte entry per code of the
-/// support (for the default camera 25,000 entries in all, against 462,000 DN), so that the
-/// tables a bright frame reads stay in the core's cache. All three channels share the sensor
-/// constants. Apply is a pure function of (render, config, stream).
+/// A frame takes two words of `stream`. The second seeds the shown codes' draws (DrawCodes:
+/// 32 random bits r a value, the entry floor(r n / 2^32) of the table's n, the low 32 bits of
+/// r n the coin, compared at 20 bits), eight values at a time. The first seeds Apply's DN
+/// draws, made in the same way; ApplyShown takes it too but draws no DN, so both leave `stream`
+/// at the same place and show the same image. The shown codes' tables hold a 4-byte entry per
+/// code of the support (for the default camera 25,000 entries in all, against 462,000 DN), so
+/// that the tables a bright frame reads stay in the core's cache. All three channels share the
+/// sensor constants. Apply is a pure function of (render, config, stream).
 class LowLightCamera {
  public:
   /// `light_level`: the scene light factor the render leaves out (OnboardCamera::light_level).
@@ -106,6 +107,7 @@ class LowLightCamera {
   std::array<DnDistribution, 256> dn_distributions_{};
   std::vector<double> probability_;          ///< P(DN) over each render value's support
   std::array<AliasTable, 256> shown_tables_{};  ///< stage 1, per render value
+  std::array<PackedCodeTable, 256> shown_packed_{};  ///< the same, as DrawCodes reads them
   /// Stage 2: the table of (render value v, shown code o) is dn_tables_[dn_table_base_[v] + o -
   /// shown_tables_[v].first].
   std::vector<AliasTable> dn_tables_;
