@@ -55,6 +55,20 @@ inline Lanes PixelLanes(const std::uint8_t* p) { return Lanes{p[0], p[1], p[2], 
 // as floats.
 inline LanesF AsFloat(Lanes sum) { return __builtin_convertvector(sum, LanesF); }
 
+/// PixelLanes for a pixel that is not the last of its row: one 4-byte load, the next pixel's
+/// first byte masked away.
+inline Lanes InnerPixelLanes(const std::uint8_t* p) {
+#if defined(__SSE2__)
+  std::int32_t word;
+  std::memcpy(&word, p, 4);
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i bytes = _mm_cvtsi32_si128(word & 0xFFFFFF);
+  return Lanes(_mm_unpacklo_epi16(_mm_unpacklo_epi8(bytes, zero), zero));
+#else
+  return PixelLanes(p);
+#endif
+}
+
 /// Fills `knots` with the sums along the rows of `bgr` ((cols + 1) knots per row).
 LineSums BuildRowSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
   const int rows = bgr.rows, cols = bgr.cols;
@@ -64,7 +78,8 @@ LineSums BuildRowSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
     Lanes sum{};
     *knot++ = AsFloat(sum);
-    for (int c = 0; c < cols; ++c, p += 3) *knot++ = AsFloat(sum += PixelLanes(p));
+    for (int c = 0; c + 1 < cols; ++c, p += 3) *knot++ = AsFloat(sum += InnerPixelLanes(p));
+    *knot++ = AsFloat(sum += PixelLanes(p));
   }
   return {knots.data(), cols + 1, 1, cols, rows - 1};
 }
