@@ -145,7 +145,6 @@ struct RowPaths {
   const float* across;
   const float* d_along;
   const float* d_across;
-  const float* along_per_across;  ///< d_along / d_across (only used where d_across > 0)
   const float* inv_d_along;       ///< 1 / d_along, 0 when |d_along| < kExactLengthPx (narrow)
   const float* vertical;          ///< 1 where the major axis is the columns, else 0
 };
@@ -211,9 +210,10 @@ SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_
     PathIntegral integral;
     // A run ends where the next begins: each crossing's position on a line is found once.
     LinePosition start = At(s0, sums.length);
+    // Only paths that cross a line divide: dt > 0 here.
+    const float along_per_across = first < last ? ds / dt : 0.0f;
     for (int k = first; k < last; ++k) {  // the run on line k ends where it crosses k + 1/2
-      const LinePosition end =
-          At(s0 + (k + 0.5f - t0) * paths.along_per_across[c], sums.length);
+      const LinePosition end = At(s0 + (k + 0.5f - t0) * along_per_across, sums.length);
       integral.AddRun(sums, sums.Line(k), start, end);
       start = end;
     }
@@ -259,7 +259,7 @@ class ImageMotion {
         exposure_(static_cast<float>(exposure_s)) {}
 
   /// The paths of row r (normalised y `y`, true depths `z_row`, normalised x of the columns
-  /// `xs`), which start `lead` seconds before the frame's time [s]; `buffer` holds 7 cols
+  /// `xs`), which start `lead` seconds before the frame's time [s]; `buffer` holds 6 cols
   /// floats. `counts` receives how many paths run along the columns and how many cross lines.
   RowPaths FillRow(const float* xs, float y, const float* z_row, int r, float lead, int cols,
                    float* buffer, PathCounts& counts) const {
@@ -267,12 +267,11 @@ class ImageMotion {
     float* const across = along + cols;
     float* const d_along = across + cols;
     float* const d_across = d_along + cols;
-    float* const along_per_across = d_across + cols;
-    float* const inv_d_along = along_per_across + cols;
+    float* const inv_d_along = d_across + cols;
     float* const vertical = inv_d_along + cols;
     counts = FillPaths(xs, y, z_row, r, lead, cols, along, across, d_along, d_across,
-                       along_per_across, inv_d_along, vertical);
-    return {along, across, d_along, d_across, along_per_across, inv_d_along, vertical};
+                       inv_d_along, vertical);
+    return {along, across, d_along, d_across, inv_d_along, vertical};
   }
 
  private:
@@ -282,8 +281,8 @@ class ImageMotion {
   PathCounts FillPaths(const float* __restrict xs, float y, const float* __restrict z_row,
                        int r, float lead, int cols, float* __restrict along_out,
                        float* __restrict across_out, float* __restrict d_along_out,
-                       float* __restrict d_across_out, float* __restrict along_per_across_out,
-                       float* __restrict inv_d_along_out, float* __restrict vertical_out) const {
+                       float* __restrict d_across_out, float* __restrict inv_d_along_out,
+                       float* __restrict vertical_out) const {
     const float fx = fx_, fy = fy_, exposure = exposure_;
     const float vx = v_.x(), vy = v_.y(), vz = v_.z(), wx = w_.x(), wy = w_.y(), wz = w_.z();
     int vertical_count = 0, crossing_count = 0;
@@ -306,7 +305,6 @@ class ImageMotion {
       ds = back ? -ds : ds;
       dt = back ? -dt : dt;
       along_out[c] = s, across_out[c] = t, d_along_out[c] = ds, d_across_out[c] = dt;
-      along_per_across_out[c] = dt > 0.0f ? ds / dt : 0.0f;
       inv_d_along_out[c] = std::fabs(ds) >= kExactLengthPx ? 1.0f / ds : 0.0f;
       vertical_out[c] = vertical ? 1.0f : 0.0f;
       vertical_count += vertical;
@@ -403,7 +401,7 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
   const ImageMotion motion(k, twist, timing.exposure_s);
   scratch.xs.resize(cols);
   for (int c = 0; c < cols; ++c) scratch.xs[c] = static_cast<float>((c - k.cx) / k.fx);
-  scratch.paths.resize(7 * static_cast<std::size_t>(cols));
+  scratch.paths.resize(6 * static_cast<std::size_t>(cols));
   scratch.run_ints.resize(4 * static_cast<std::size_t>(cols));
   scratch.run_floats.resize(2 * static_cast<std::size_t>(cols));
   for (int r = 0; r < rows; ++r) {
