@@ -149,15 +149,15 @@ struct RowPaths {
   const float* vertical;          ///< 1 where the major axis is the columns, else 0
 };
 
-/// One row's paths that are wide and stay on one line (most of them), with that line and the
-/// path's two ends as MeanAlongPath finds them (At), computed for the whole row at once so that
-/// it vectorises. single[c] = 0 for the other paths.
+/// The paths of a row whose paths all run along the rows that are wide and stay on one line
+/// (most of them), with their two ends as MeanAlongPath finds them (At), as knots of the row
+/// sums: computed for the whole row at once, so that it vectorises. single[c] = 0 for the other
+/// paths.
 struct SingleRuns {
   const std::int32_t* single;
-  const std::int32_t* line;
-  const std::int32_t* start_i;
+  const std::int32_t* start_knot;  ///< the start's pixel, as an index into the row sums' knots
   const float* start_f;
-  const std::int32_t* end_i;
+  const std::int32_t* end_knot;
   const float* end_f;
 };
 
@@ -166,34 +166,28 @@ struct SingleRuns {
 DVE_VECTOR_CLONES
 void FillSingleRunsLoop(const float* __restrict along, const float* __restrict across,
                         const float* __restrict d_along, const float* __restrict d_across,
-                        const float* __restrict inv_d_along, const float* __restrict vertical,
-                        int cols, int rows, std::int32_t* __restrict single,
-                        std::int32_t* __restrict line, std::int32_t* __restrict start_i,
-                        float* __restrict start_f, std::int32_t* __restrict end_i,
+                        const float* __restrict inv_d_along, int cols, int rows,
+                        std::int32_t* __restrict single, std::int32_t* __restrict start_knot,
+                        float* __restrict start_f, std::int32_t* __restrict end_knot,
                         float* __restrict end_f) {
   for (int c = 0; c < cols; ++c) {
-    const bool columns = vertical[c] != 0.0f;
-    const int length = columns ? rows : cols;
-    const int last_line = columns ? cols - 1 : rows - 1;
-    const int first = LineOf(across[c], last_line);
-    const int last = LineOf(across[c] + d_across[c], last_line);
+    const int first = LineOf(across[c], rows - 1);
+    const int last = LineOf(across[c] + d_across[c], rows - 1);
     single[c] = (first == last) & (inv_d_along[c] != 0.0f);
-    line[c] = first;
-    const LinePosition start = At(along[c], length), end = At(along[c] + d_along[c], length);
-    start_i[c] = start.i, start_f[c] = start.f;
-    end_i[c] = end.i, end_f[c] = end.f;
+    const int line_knot = first * (cols + 1);  // BuildRowSums' layout
+    const LinePosition start = At(along[c], cols), end = At(along[c] + d_along[c], cols);
+    start_knot[c] = line_knot + start.i, start_f[c] = start.f;
+    end_knot[c] = line_knot + end.i, end_f[c] = end.f;
   }
 }
 
-/// SingleRuns of one row's `paths` in an image of `cols` x `rows`; `ints` holds 4 cols values,
-/// `floats` 2 cols.
+/// SingleRuns of one row's `paths` (all along the rows) in an image of `cols` x `rows`; `ints`
+/// holds 3 cols values, `floats` 2 cols.
 SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_t* ints,
                           float* floats) {
-  const SingleRuns runs{ints, ints + cols, ints + 2 * cols, floats, ints + 3 * cols,
-                        floats + cols};
+  const SingleRuns runs{ints, ints + cols, floats, ints + 2 * cols, floats + cols};
   FillSingleRunsLoop(paths.along, paths.across, paths.d_along, paths.d_across, paths.inv_d_along,
-                     paths.vertical, cols, rows, ints, ints + cols, ints + 2 * cols, floats,
-                     ints + 3 * cols, floats + cols);
+                     cols, rows, ints, ints + cols, floats, ints + 2 * cols, floats + cols);
   return runs;
 }
 
@@ -402,7 +396,7 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
   scratch.xs.resize(cols);
   for (int c = 0; c < cols; ++c) scratch.xs[c] = static_cast<float>((c - k.cx) / k.fx);
   scratch.paths.resize(6 * static_cast<std::size_t>(cols));
-  scratch.run_ints.resize(4 * static_cast<std::size_t>(cols));
+  scratch.run_ints.resize(3 * static_cast<std::size_t>(cols));
   scratch.run_floats.resize(2 * static_cast<std::size_t>(cols));
   for (int r = 0; r < rows; ++r) {
     // The path runs from q - flow (row_time - T/2) to q - flow (row_time + T/2).
@@ -433,10 +427,13 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
                                            scratch.run_floats.data());
     const auto mean = [&](int c) {
       if (runs.single[c] == 0) return MeanAlongPathCall(row_sums, paths, c);
-      PathIntegral integral;  // MeanAlongPath's wide case with one run, its ends known
-      integral.AddRun(row_sums, row_sums.Line(runs.line[c]), {runs.start_i[c], runs.start_f[c]},
-                      {runs.end_i[c], runs.end_f[c]});
-      return integral.Sum() * paths.inv_d_along[c];
+      // MeanAlongPath's wide case with one run, its ends known (PathIntegral::AddRun).
+      const LanesF* start = row_sums.knots + runs.start_knot[c];
+      const LanesF* end = row_sums.knots + runs.end_knot[c];
+      const LanesF whole = end[0] - start[0];
+      const LanesF part =
+          runs.end_f[c] * (end[1] - end[0]) - runs.start_f[c] * (start[1] - start[0]);
+      return (whole + part) * paths.inv_d_along[c];
     };
     for (int c = 0; c < cols; ++c) {
       const LanesF m = mean(c);
