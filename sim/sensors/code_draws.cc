@@ -1,6 +1,7 @@
 #include "sim/sensors/code_draws.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,10 @@ namespace {
 
 constexpr int kLanes = 4;
 constexpr int kCodesPerStep = 2 * kLanes;
+// The coin's 20 bits, and the largest keep fraction an entry holds (of 2^20): a coin is always
+// below it except at 2^20 - 1, so entries that keep themselves have themselves as alias.
+constexpr std::uint32_t kCoinMask = (1u << 20) - 1;
+constexpr std::uint32_t kKeepAll = kCoinMask;
 
 inline std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
@@ -35,31 +40,28 @@ void Step(std::array<std::uint64_t, 16>& s, std::uint64_t (&words)[kLanes]) {
 }
 
 /// The draw of one code: DrawCodes' arithmetic, written out once for the scalar path.
-inline std::uint8_t DrawOne(PackedCodeTable table, std::uint32_t bits,
-                            const std::uint32_t* entries) {
-  const std::uint32_t support = ((table >> 16) & 0xFFu) + 1;
-  const std::uint64_t scaled = static_cast<std::uint64_t>(bits) * support;
-  const auto i = static_cast<std::uint32_t>(scaled >> 32);
-  const std::uint32_t entry = entries[(table & 0xFFFFu) + i];
-  const bool keep = (static_cast<std::uint32_t>(scaled) >> 12) < (entry >> 12);
-  return static_cast<std::uint8_t>((table >> 24) + (keep ? i : entry & 0xFFFu));
+inline std::uint8_t DrawOne(const CodeAliasEntry* table, std::uint32_t bits) {
+  const std::uint32_t i = bits >> 24;
+  const CodeAliasEntry entry = table[i];
+  const bool keep = (bits & kCoinMask) < (entry >> 8);
+  return static_cast<std::uint8_t>(keep ? i : entry & 0xFFu);
 }
 
 /// Up to eight codes from one step of the engines.
-void DrawStepScalar(const std::uint8_t* in, int count, const PackedCodeTable* tables,
-                    const std::uint32_t* entries, FourLaneStream& lanes, std::uint8_t* out) {
+void DrawStepScalar(const std::uint8_t* in, int count, const CodeAliasEntry* tables,
+                    FourLaneStream& lanes, std::uint8_t* out) {
   std::uint64_t words[kLanes];
   Step(lanes.state, words);
   for (int j = 0; j < count; ++j) {
     const auto bits = static_cast<std::uint32_t>(words[j / 2] >> (32 * (j % 2)));
-    out[j] = DrawOne(tables[in[j]], bits, entries);
+    out[j] = DrawOne(tables + kCodeTableSize * in[j], bits);
   }
 }
 
-void DrawCodesScalar(const std::uint8_t* in, int n, const PackedCodeTable* tables,
-                     const std::uint32_t* entries, FourLaneStream& lanes, std::uint8_t* out) {
+void DrawCodesScalar(const std::uint8_t* in, int n, const CodeAliasEntry* tables,
+                     FourLaneStream& lanes, std::uint8_t* out) {
   for (int i = 0; i < n; i += kCodesPerStep) {
-    DrawStepScalar(in + i, std::min(kCodesPerStep, n - i), tables, entries, lanes, out + i);
+    DrawStepScalar(in + i, std::min(kCodesPerStep, n - i), tables, lanes, out + i);
   }
 }
 
@@ -70,17 +72,14 @@ DVE_AVX2 inline __m256i RotateLeft(__m256i x, int k) {
   return _mm256_or_si256(_mm256_slli_epi64(x, k), _mm256_srli_epi64(x, 64 - k));
 }
 
-/// DrawCodesScalar with the eight codes of a step in one vector. The two table reads are
-/// eight scalar loads each: AVX2's gather instruction is slower on the processors measured
-/// (Zen 2: 1.94 against 1.32 ms a 640 x 480 frame).
-DVE_AVX2 void DrawCodesAvx2(const std::uint8_t* in, int n, const PackedCodeTable* tables,
-                            const std::uint32_t* entries, FourLaneStream& lanes,
-                            std::uint8_t* out) {
+/// DrawCodesScalar with the eight codes of a step in one vector. The table reads are eight
+/// scalar loads: AVX2's gather instruction is slower on the processors measured (Zen 2).
+DVE_AVX2 void DrawCodesAvx2(const std::uint8_t* in, int n, const CodeAliasEntry* tables,
+                            FourLaneStream& lanes, std::uint8_t* out) {
   auto* state = reinterpret_cast<__m256i*>(lanes.state.data());
   __m256i s0 = _mm256_loadu_si256(state), s1 = _mm256_loadu_si256(state + 1),
           s2 = _mm256_loadu_si256(state + 2), s3 = _mm256_loadu_si256(state + 3);
-  const __m256i low_byte = _mm256_set1_epi32(0xFF), one = _mm256_set1_epi32(1);
-  const __m256i low_half = _mm256_set1_epi32(0xFFFF), alias_mask = _mm256_set1_epi32(0xFFF);
+  const __m256i coin_mask = _mm256_set1_epi32(kCoinMask), alias_mask = _mm256_set1_epi32(0xFF);
   int i = 0;
   for (; i + kCodesPerStep <= n; i += kCodesPerStep) {
     // xoshiro256** in each 64-bit lane: x 5 and x 9 as shifts and adds.
@@ -95,33 +94,21 @@ DVE_AVX2 void DrawCodesAvx2(const std::uint8_t* in, int n, const PackedCodeTable
     s2 = _mm256_xor_si256(s2, t);
     s3 = RotateLeft(s3, 45);
 
-    const std::uint8_t* v = in + i;
-    const __m256i table = _mm256_setr_epi32(
-        static_cast<int>(tables[v[0]]), static_cast<int>(tables[v[1]]),
-        static_cast<int>(tables[v[2]]), static_cast<int>(tables[v[3]]),
-        static_cast<int>(tables[v[4]]), static_cast<int>(tables[v[5]]),
-        static_cast<int>(tables[v[6]]), static_cast<int>(tables[v[7]]));
-    const __m256i support =
-        _mm256_add_epi32(_mm256_and_si256(_mm256_srli_epi32(table, 16), low_byte), one);
-    // bits x support in 64 bits, the even and the odd 32-bit lanes apart.
-    const __m256i even = _mm256_mul_epu32(bits, support);
-    const __m256i odd = _mm256_mul_epu32(_mm256_srli_epi64(bits, 32), _mm256_srli_epi64(support, 32));
-    const __m256i index = _mm256_blend_epi32(_mm256_srli_epi64(even, 32), odd, 0xAA);
-    const __m256i coin = _mm256_blend_epi32(even, _mm256_slli_epi64(odd, 32), 0xAA);
+    const __m256i input =
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in + i)));
+    const __m256i index = _mm256_srli_epi32(bits, 24);
     alignas(32) std::uint32_t at[kCodesPerStep];
     _mm256_store_si256(reinterpret_cast<__m256i*>(at),
-                       _mm256_add_epi32(_mm256_and_si256(table, low_half), index));
+                       _mm256_or_si256(_mm256_slli_epi32(input, 8), index));
     const __m256i entry = _mm256_setr_epi32(
-        static_cast<int>(entries[at[0]]), static_cast<int>(entries[at[1]]),
-        static_cast<int>(entries[at[2]]), static_cast<int>(entries[at[3]]),
-        static_cast<int>(entries[at[4]]), static_cast<int>(entries[at[5]]),
-        static_cast<int>(entries[at[6]]), static_cast<int>(entries[at[7]]));
+        static_cast<int>(tables[at[0]]), static_cast<int>(tables[at[1]]),
+        static_cast<int>(tables[at[2]]), static_cast<int>(tables[at[3]]),
+        static_cast<int>(tables[at[4]]), static_cast<int>(tables[at[5]]),
+        static_cast<int>(tables[at[6]]), static_cast<int>(tables[at[7]]));
     // Both sides are below 2^20, so the signed comparison is the unsigned one.
     const __m256i keep =
-        _mm256_cmpgt_epi32(_mm256_srli_epi32(entry, 12), _mm256_srli_epi32(coin, 12));
-    const __m256i code = _mm256_add_epi32(
-        _mm256_srli_epi32(table, 24),
-        _mm256_blendv_epi8(_mm256_and_si256(entry, alias_mask), index, keep));
+        _mm256_cmpgt_epi32(_mm256_srli_epi32(entry, 8), _mm256_and_si256(bits, coin_mask));
+    const __m256i code = _mm256_blendv_epi8(_mm256_and_si256(entry, alias_mask), index, keep);
     // 32-bit lanes to bytes (each 128-bit half packs on its own), then the halves together.
     const __m256i words = _mm256_packus_epi32(code, code);
     const __m256i bytes = _mm256_packus_epi16(words, words);
@@ -133,7 +120,7 @@ DVE_AVX2 void DrawCodesAvx2(const std::uint8_t* in, int n, const PackedCodeTable
   _mm256_storeu_si256(state + 1, s1);
   _mm256_storeu_si256(state + 2, s2);
   _mm256_storeu_si256(state + 3, s3);
-  if (i < n) DrawStepScalar(in + i, n - i, tables, entries, lanes, out + i);
+  if (i < n) DrawStepScalar(in + i, n - i, tables, lanes, out + i);
 }
 
 bool HaveAvx2() {
@@ -144,14 +131,46 @@ bool HaveAvx2() {
 
 }  // namespace
 
-PackedCodeTable PackCodeTable(std::uint32_t entry_offset, std::uint32_t support,
-                              std::uint32_t first_code) {
-  if (entry_offset > 0xFFFFu || support < 1 || support > 256 || first_code + support > 256) {
-    throw std::invalid_argument("PackCodeTable: a table of " + std::to_string(support) +
-                                " codes from " + std::to_string(first_code) + " at entry " +
-                                std::to_string(entry_offset) + " does not fit its 32 bits");
+std::vector<AliasSplit> BuildAliasTable(const std::vector<double>& pmf) {
+  const int n = static_cast<int>(pmf.size());
+  if (n == 0) throw std::invalid_argument("BuildAliasTable: the pmf is empty");
+  double total = 0.0;
+  for (const double p : pmf) total += p;
+  // Vose's method: scaled probabilities n p_i, split into those below 1 and the rest.
+  std::vector<double> scaled(n);
+  std::vector<int> small, large;
+  for (int i = 0; i < n; ++i) {
+    scaled[i] = total > 0.0 ? pmf[i] / total * n : 1.0;
+    (scaled[i] < 1.0 ? small : large).push_back(i);
   }
-  return entry_offset | (support - 1) << 16 | first_code << 24;
+  // Entries left on either list at the end hold probability 1 up to rounding: they keep
+  // themselves (alias = self, so the coin does not matter).
+  std::vector<AliasSplit> table(n);
+  for (int i = 0; i < n; ++i) table[i] = {kKeepAll, static_cast<std::uint32_t>(i)};
+  while (!small.empty() && !large.empty()) {
+    const int s = small.back();
+    small.pop_back();
+    const int l = large.back();
+    const auto keep = static_cast<std::uint32_t>(
+        std::min(std::floor(scaled[s] * 0x1.0p20 + 0.5), double(kKeepAll)));
+    table[s] = {keep, static_cast<std::uint32_t>(l)};
+    scaled[l] -= 1.0 - scaled[s];
+    if (scaled[l] < 1.0) {
+      large.pop_back();
+      small.push_back(l);
+    }
+  }
+  return table;
+}
+
+void AppendCodeAliasTable(const std::vector<double>& pmf, std::vector<CodeAliasEntry>& tables) {
+  if (pmf.size() != kCodeTableSize) {
+    throw std::invalid_argument("AppendCodeAliasTable: needs a pmf over 256 codes, got " +
+                                std::to_string(pmf.size()));
+  }
+  for (const AliasSplit& entry : BuildAliasTable(pmf)) {
+    tables.push_back(entry.keep << 8 | entry.alias);
+  }
 }
 
 FourLaneStream::FourLaneStream(std::uint64_t seed) : state{} {
@@ -161,16 +180,15 @@ FourLaneStream::FourLaneStream(std::uint64_t seed) : state{} {
   }
 }
 
-void DrawCodes(const std::uint8_t* in, int n, const PackedCodeTable* tables,
-               const std::uint32_t* entries, FourLaneStream& lanes, std::uint8_t* out,
-               CodeDrawPath path) {
+void DrawCodes(const std::uint8_t* in, int n, const CodeAliasEntry* tables,
+               FourLaneStream& lanes, std::uint8_t* out, CodeDrawPath path) {
 #if defined(__x86_64__)
   if (path == CodeDrawPath::kFastest && HaveAvx2()) {
-    DrawCodesAvx2(in, n, tables, entries, lanes, out);
+    DrawCodesAvx2(in, n, tables, lanes, out);
     return;
   }
 #endif
-  DrawCodesScalar(in, n, tables, entries, lanes, out);
+  DrawCodesScalar(in, n, tables, lanes, out);
 }
 
 }  // namespace dve

@@ -2,19 +2,33 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 /// Draws of 8-bit codes from alias tables, one table per input byte, eight codes at a time: the
 /// camera model's inner loop (LowLightCamera, stage 1). With AVX2 the eight are one vector each
 /// step; without it, scalar code does the same integer arithmetic, so both give the same bits.
 namespace dve {
 
-/// An alias table over at most 256 consecutive 8-bit codes, in one 32-bit word so that a vector
-/// holds eight: bits 0-15 the offset of its first entry, bits 16-23 its size (the support) minus
-/// one, bits 24-31 the first code.
-using PackedCodeTable = std::uint32_t;
-/// Packs a table; throws std::invalid_argument when a field does not fit.
-PackedCodeTable PackCodeTable(std::uint32_t entry_offset, std::uint32_t support,
-                              std::uint32_t first_code);
+/// Entry i of an alias table (Vose's method) over n values: value i with probability
+/// keep / 2^20, else value `alias`.
+struct AliasSplit {
+  std::uint32_t keep = 0;  ///< < 2^20: a 20-bit coin below it keeps i
+  std::uint32_t alias = 0;
+};
+/// The alias table of `pmf` (normalised here). A value of probability 0 is never drawn; a pmf
+/// of zeros gives every value the same probability. Throws std::invalid_argument when empty.
+std::vector<AliasSplit> BuildAliasTable(const std::vector<double>& pmf);
+
+/// One entry of an alias table over all 256 codes: keep << 8 | alias. Entry i gives code i
+/// with probability keep / 2^20 (keep < 2^20), else code `alias`.
+using CodeAliasEntry = std::uint32_t;
+/// Codes per table, and entries: every table spans all 8-bit codes, so that an entry is found
+/// from the random bits alone (no table size to scale by).
+constexpr int kCodeTableSize = 256;
+
+/// The alias table of `pmf` over the codes 0 .. 255 (BuildAliasTable), appended to `tables`.
+/// Throws std::invalid_argument for a pmf of another size.
+void AppendCodeAliasTable(const std::vector<double>& pmf, std::vector<CodeAliasEntry>& tables);
 
 /// Four xoshiro256** engines side by side, stepped together: each step gives four 64-bit words,
 /// which are the 32-bit draws of eight codes (code 2 l from the low half of lane l's word, code
@@ -29,12 +43,11 @@ struct FourLaneStream {
 /// Which implementation DrawCodes uses (the choice changes no output; tests compare them).
 enum class CodeDrawPath { kFastest, kScalar };
 
-/// For i in [0, n): out[i] = a draw from table tables[in[i]], whose entries are
-/// `entries`[offset ..] (keep fraction of 2^20 << 12 | alias index), from 32 random bits r of
-/// `lanes`: the entry is floor(r support / 2^32), the coin the low 32 bits of r support
-/// (compared at 20 bits). A call takes ceil(n / 8) steps of `lanes`.
-void DrawCodes(const std::uint8_t* in, int n, const PackedCodeTable* tables,
-               const std::uint32_t* entries, FourLaneStream& lanes, std::uint8_t* out,
+/// For i in [0, n): out[i] = a draw from table in[i] of `tables` (its entries at
+/// kCodeTableSize in[i] ..), from 32 random bits r of `lanes`: entry r >> 24, coin the low 20
+/// bits of r. A call takes ceil(n / 8) steps of `lanes`.
+void DrawCodes(const std::uint8_t* in, int n, const CodeAliasEntry* tables,
+               FourLaneStream& lanes, std::uint8_t* out,
                CodeDrawPath path = CodeDrawPath::kFastest);
 
 }  // namespace dve

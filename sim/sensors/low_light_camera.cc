@@ -13,10 +13,6 @@ namespace {
 constexpr double kPoissonSpan = 7.0;
 constexpr double kPoissonMargin = 12.0;
 constexpr double kGaussSpan = 7.0;
-// The largest keep fraction an alias entry holds (of 2^20): a coin of 20 bits is always below it
-// except at 2^20 - 1, so entries that keep themselves have themselves as alias.
-constexpr std::uint32_t kKeepAll = (1u << 20) - 1;
-
 double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
 /// Adds `mass` to pmf for electrons `electrons` read out with Gaussian noise of `sigma_dn`,
@@ -140,12 +136,10 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
 
     // Stage 1: the shown code (the output curve is monotonic, so each code's DN are a run).
     const int first_shown = output_curve[first], last_shown = output_curve[last];
-    std::vector<double> shown_pmf(last_shown - first_shown + 1, 0.0);
-    for (int dn = first; dn <= last; ++dn) shown_pmf[output_curve[dn] - first_shown] += pmf[dn];
-    shown_tables_[code] =
-        AppendAliasTable(shown_pmf, static_cast<std::uint32_t>(first_shown), shown_entries_);
-    shown_packed_[code] = PackCodeTable(shown_tables_[code].entry_offset,
-                                        shown_tables_[code].support, shown_tables_[code].first);
+    std::vector<double> shown_pmf(kCodeTableSize, 0.0);
+    for (int dn = first; dn <= last; ++dn) shown_pmf[output_curve[dn]] += pmf[dn];
+    AppendCodeAliasTable(shown_pmf, shown_tables_);
+    first_shown_[code] = static_cast<std::uint8_t>(first_shown);
     // Stage 2: the DN given each shown code (a code no DN reaches has probability 0 and is never
     // drawn; it gets a table of one value all the same).
     dn_table_base_[code] = static_cast<std::uint32_t>(dn_tables_.size());
@@ -164,38 +158,11 @@ LowLightCamera::LowLightCamera(const CameraNoiseConfig& config, double light_lev
 LowLightCamera::AliasTable LowLightCamera::AppendAliasTable(const std::vector<double>& pmf,
                                                             std::uint32_t first,
                                                             std::vector<AliasEntry>& entries) {
-  // Vose's alias method.
-  const int n = static_cast<int>(pmf.size());
-  double total = 0.0;
-  for (const double p : pmf) total += p;
-  std::vector<double> scaled(n);
-  std::vector<int> small;
-  std::vector<int> large;
-  for (int i = 0; i < n; ++i) {
-    // A run of zero probability (never drawn) is spread evenly, so that the table is valid.
-    scaled[i] = total > 0.0 ? pmf[i] / total * n : 1.0;
-    (scaled[i] < 1.0 ? small : large).push_back(i);
-  }
-  // Entries left on either list at the end hold probability 1 up to rounding: they keep
-  // themselves (alias = self, so the coin does not matter).
-  std::vector<AliasEntry> table_entries(n);
-  for (int i = 0; i < n; ++i) table_entries[i] = (kKeepAll << 12) | static_cast<std::uint32_t>(i);
-  while (!small.empty() && !large.empty()) {
-    const int s = small.back();
-    small.pop_back();
-    const int l = large.back();
-    const auto keep = static_cast<std::uint32_t>(
-        std::min(std::floor(scaled[s] * 0x1.0p20 + 0.5), double(kKeepAll)));
-    table_entries[s] = (keep << 12) | static_cast<std::uint32_t>(l);
-    scaled[l] -= 1.0 - scaled[s];
-    if (scaled[l] < 1.0) {
-      large.pop_back();
-      small.push_back(l);
-    }
-  }
   const AliasTable table{static_cast<std::uint32_t>(entries.size()),
-                         static_cast<std::uint32_t>(n), first};
-  entries.insert(entries.end(), table_entries.begin(), table_entries.end());
+                         static_cast<std::uint32_t>(pmf.size()), first};
+  for (const AliasSplit& entry : BuildAliasTable(pmf)) {
+    entries.push_back(entry.keep << 12 | entry.alias);
+  }
   return table;
 }
 
@@ -239,7 +206,7 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
   // The DN of render value `code` shown as `shown`, from 32 random bits (as DrawCodes draws).
   const auto draw_dn = [&](std::uint8_t code, std::uint8_t shown, std::uint32_t bits) {
     const AliasTable& table =
-        dn_tables_[dn_table_base_[code] + shown - shown_tables_[code].first];
+        dn_tables_[dn_table_base_[code] + shown - first_shown_[code]];
     const std::uint64_t scaled = static_cast<std::uint64_t>(bits) * table.support;
     const auto i = static_cast<std::uint32_t>(scaled >> 32);
     const AliasEntry entry = dn_entries[table.entry_offset + i];
@@ -249,7 +216,7 @@ void LowLightCamera::Draw(const cv::Mat& rendered_bgr, RandomStream& stream, cv:
   for (int row = 0; row < rendered_bgr.rows; ++row) {
     const std::uint8_t* in = rendered_bgr.ptr<std::uint8_t>(row);
     std::uint8_t* shown = bgr.ptr<std::uint8_t>(row);
-    DrawCodes(in, values_per_row, shown_packed_.data(), shown_entries_.data(), shown_lanes, shown);
+    DrawCodes(in, values_per_row, shown_tables_.data(), shown_lanes, shown);
     if (raw_dn == nullptr) continue;
     std::uint16_t* raw = raw_dn->ptr<std::uint16_t>(row);
     for (int i = 0; i < values_per_row; i += 2) {

@@ -48,14 +48,13 @@ struct CameraImage {
 /// and from it two stages of alias tables:
 ///   1. the distribution of the shown 8-bit code (the output curve of the DN), per render value;
 ///   2. the distribution of the DN given the shown code, per render value and shown code.
-/// A frame takes two words of `stream`. The second seeds the shown codes' draws (DrawCodes:
-/// 32 random bits r a value, the entry floor(r n / 2^32) of the table's n, the low 32 bits of
-/// r n the coin, compared at 20 bits), eight values at a time. The first seeds Apply's DN
-/// draws, made in the same way; ApplyShown takes it too but draws no DN, so both leave `stream`
-/// at the same place and show the same image. The shown codes' tables hold a 4-byte entry per
-/// code of the support (for the default camera 25,000 entries in all, against 462,000 DN), so
-/// that the tables a bright frame reads stay in the core's cache. All three channels share the
-/// sensor constants. Apply is a pure function of (render, config, stream).
+/// A frame takes two words of `stream`. The second seeds the shown codes' draws, eight values
+/// at a time (DrawCodes: a table over all 256 codes per render value, 256 kB in all, so that
+/// an entry comes from the random bits without a table size to scale by). The first seeds
+/// Apply's DN draws (32 random bits r a value: the entry floor(r n / 2^32) of the table's n, the
+/// low 32 bits of r n the coin, compared at 20 bits); ApplyShown takes it too but draws no DN,
+/// so both leave `stream` at the same place and show the same image. All three channels share
+/// the sensor constants. Apply is a pure function of (render, config, stream).
 class LowLightCamera {
  public:
   /// `light_level`: the scene light factor the render leaves out (OnboardCamera::light_level).
@@ -79,12 +78,12 @@ class LowLightCamera {
   double light_level() const { return light_level_; }
 
  private:
-  /// Alias method: with entry i picked uniformly, output first + i if the coin is below keep,
-  /// else first + alias. Packed as keep (a fraction of 2^20) << 12 | alias: the support of a
-  /// 12-bit ADC has at most 4096 values.
+  /// Alias method (BuildAliasTable): with entry i picked uniformly, output first + i if the
+  /// coin is below keep, else first + alias. Packed as keep (a fraction of 2^20) << 12 | alias:
+  /// the support of a 12-bit ADC has at most 4096 values.
   using AliasEntry = std::uint32_t;
   struct AliasTable {
-    std::uint32_t entry_offset = 0;  ///< its first entry in its stage's entries
+    std::uint32_t entry_offset = 0;  ///< its first entry in dn_entries_
     std::uint32_t support = 0;       ///< the values from `first` on, the table's size
     std::uint32_t first = 0;         ///< smallest value with non-zero probability
   };
@@ -106,14 +105,15 @@ class LowLightCamera {
   double light_level_ = 1.0;
   std::array<DnDistribution, 256> dn_distributions_{};
   std::vector<double> probability_;          ///< P(DN) over each render value's support
-  std::array<AliasTable, 256> shown_tables_{};  ///< stage 1, per render value
-  std::array<PackedCodeTable, 256> shown_packed_{};  ///< the same, as DrawCodes reads them
+  /// Stage 1: per render value, a table over all shown codes (DrawCodes' layout), and the
+  /// smallest shown code it can give.
+  std::vector<CodeAliasEntry> shown_tables_;
+  std::array<std::uint8_t, 256> first_shown_{};
   /// Stage 2: the table of (render value v, shown code o) is dn_tables_[dn_table_base_[v] + o -
-  /// shown_tables_[v].first].
+  /// first_shown_[v]], its entries in dn_entries_.
   std::vector<AliasTable> dn_tables_;
   std::array<std::uint32_t, 256> dn_table_base_{};
-  /// Each stage's entries: the shown codes' tables side by side, as a frame reads them.
-  std::vector<AliasEntry> shown_entries_, dn_entries_;
+  std::vector<AliasEntry> dn_entries_;
 };
 
 }  // namespace dve
