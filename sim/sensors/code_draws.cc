@@ -5,39 +5,18 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/random/random_stream.h"
-
 #if defined(__x86_64__)
-#include <immintrin.h>
+#include "sim/random/four_lane_stream_avx2.h"
 #endif
 
 namespace dve {
 namespace {
 
-constexpr int kLanes = 4;
-constexpr int kCodesPerStep = 2 * kLanes;
+constexpr int kCodesPerStep = 2 * FourLaneStream::kLanes;
 // The coin's 20 bits, and the largest keep fraction an entry holds (of 2^20): a coin is always
 // below it except at 2^20 - 1, so entries that keep themselves have themselves as alias.
 constexpr std::uint32_t kCoinMask = (1u << 20) - 1;
 constexpr std::uint32_t kKeepAll = kCoinMask;
-
-inline std::uint64_t RotateLeft(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-
-/// One step of the four engines (RandomStream::NextU64 in each lane).
-void Step(std::array<std::uint64_t, 16>& s, std::uint64_t (&words)[kLanes]) {
-  for (int l = 0; l < kLanes; ++l) {
-    std::uint64_t &s0 = s[l], &s1 = s[kLanes + l], &s2 = s[2 * kLanes + l],
-                  &s3 = s[3 * kLanes + l];
-    words[l] = RotateLeft(s1 * 5, 7) * 9;
-    const std::uint64_t t = s1 << 17;
-    s2 ^= s0;
-    s3 ^= s1;
-    s1 ^= s2;
-    s0 ^= s3;
-    s2 ^= t;
-    s3 = RotateLeft(s3, 45);
-  }
-}
 
 /// The draw of one code: DrawCodes' arithmetic, written out once for the scalar path.
 inline std::uint8_t DrawOne(const CodeAliasEntry* table, std::uint32_t bits) {
@@ -50,8 +29,8 @@ inline std::uint8_t DrawOne(const CodeAliasEntry* table, std::uint32_t bits) {
 /// Up to eight codes from one step of the engines.
 void DrawStepScalar(const std::uint8_t* in, int count, const CodeAliasEntry* tables,
                     FourLaneStream& lanes, std::uint8_t* out) {
-  std::uint64_t words[kLanes];
-  Step(lanes.state, words);
+  std::uint64_t words[FourLaneStream::kLanes];
+  lanes.Step(words);
   for (int j = 0; j < count; ++j) {
     const auto bits = static_cast<std::uint32_t>(words[j / 2] >> (32 * (j % 2)));
     out[j] = DrawOne(tables + kCodeTableSize * in[j], bits);
@@ -66,34 +45,15 @@ void DrawCodesScalar(const std::uint8_t* in, int n, const CodeAliasEntry* tables
 }
 
 #if defined(__x86_64__)
-#define DVE_AVX2 __attribute__((target("avx2")))
-
-DVE_AVX2 inline __m256i RotateLeft(__m256i x, int k) {
-  return _mm256_or_si256(_mm256_slli_epi64(x, k), _mm256_srli_epi64(x, 64 - k));
-}
-
 /// DrawCodesScalar with the eight codes of a step in one vector. The table reads are eight
 /// scalar loads: AVX2's gather instruction is slower on the processors measured (Zen 2).
 DVE_AVX2 void DrawCodesAvx2(const std::uint8_t* in, int n, const CodeAliasEntry* tables,
                             FourLaneStream& lanes, std::uint8_t* out) {
-  auto* state = reinterpret_cast<__m256i*>(lanes.state.data());
-  __m256i s0 = _mm256_loadu_si256(state), s1 = _mm256_loadu_si256(state + 1),
-          s2 = _mm256_loadu_si256(state + 2), s3 = _mm256_loadu_si256(state + 3);
+  avx2::LaneState state = avx2::Load(lanes);
   const __m256i coin_mask = _mm256_set1_epi32(kCoinMask), alias_mask = _mm256_set1_epi32(0xFF);
   int i = 0;
   for (; i + kCodesPerStep <= n; i += kCodesPerStep) {
-    // xoshiro256** in each 64-bit lane: x 5 and x 9 as shifts and adds.
-    const __m256i times5 = _mm256_add_epi64(_mm256_slli_epi64(s1, 2), s1);
-    const __m256i rotated = RotateLeft(times5, 7);
-    const __m256i bits = _mm256_add_epi64(_mm256_slli_epi64(rotated, 3), rotated);
-    const __m256i t = _mm256_slli_epi64(s1, 17);
-    s2 = _mm256_xor_si256(s2, s0);
-    s3 = _mm256_xor_si256(s3, s1);
-    s1 = _mm256_xor_si256(s1, s2);
-    s0 = _mm256_xor_si256(s0, s3);
-    s2 = _mm256_xor_si256(s2, t);
-    s3 = RotateLeft(s3, 45);
-
+    const __m256i bits = avx2::Step(state);  // 32 bits a code
     const __m256i input =
         _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in + i)));
     const __m256i index = _mm256_srli_epi32(bits, 24);
@@ -116,17 +76,10 @@ DVE_AVX2 void DrawCodesAvx2(const std::uint8_t* in, int n, const CodeAliasEntry*
                      _mm_unpacklo_epi32(_mm256_castsi256_si128(bytes),
                                         _mm256_extracti128_si256(bytes, 1)));
   }
-  _mm256_storeu_si256(state, s0);
-  _mm256_storeu_si256(state + 1, s1);
-  _mm256_storeu_si256(state + 2, s2);
-  _mm256_storeu_si256(state + 3, s3);
+  avx2::Store(state, lanes);
   if (i < n) DrawStepScalar(in + i, n - i, tables, lanes, out + i);
 }
 
-bool HaveAvx2() {
-  static const bool have = __builtin_cpu_supports("avx2");
-  return have;
-}
 #endif
 
 }  // namespace
@@ -173,17 +126,10 @@ void AppendCodeAliasTable(const std::vector<double>& pmf, std::vector<CodeAliasE
   }
 }
 
-FourLaneStream::FourLaneStream(std::uint64_t seed) : state{} {
-  for (int l = 0; l < kLanes; ++l) {
-    const RandomStream lane(seed, "lane " + std::to_string(l));
-    for (int w = 0; w < 4; ++w) state[kLanes * w + l] = lane.engine_state()[w];
-  }
-}
-
 void DrawCodes(const std::uint8_t* in, int n, const CodeAliasEntry* tables,
                FourLaneStream& lanes, std::uint8_t* out, CodeDrawPath path) {
 #if defined(__x86_64__)
-  if (path == CodeDrawPath::kFastest && HaveAvx2()) {
+  if (path == CodeDrawPath::kFastest && avx2::Available()) {
     DrawCodesAvx2(in, n, tables, lanes, out);
     return;
   }

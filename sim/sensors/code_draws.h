@@ -1,8 +1,9 @@
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <vector>
+
+#include "sim/random/four_lane_stream.h"
 
 /// Draws of 8-bit codes from alias tables, one table per input byte, eight codes at a time: the
 /// camera model's inner loop (LowLightCamera, stage 1). With AVX2 the eight are one vector each
@@ -30,22 +31,13 @@ constexpr int kCodeTableSize = 256;
 /// Throws std::invalid_argument for a pmf of another size.
 void AppendCodeAliasTable(const std::vector<double>& pmf, std::vector<CodeAliasEntry>& tables);
 
-/// Four xoshiro256** engines side by side, stepped together: each step gives four 64-bit words,
-/// which are the 32-bit draws of eight codes (code 2 l from the low half of lane l's word, code
-/// 2 l + 1 from the high half).
-struct FourLaneStream {
-  /// The lanes' engines are those of RandomStream(seed, "lane 0") .. (seed, "lane 3").
-  explicit FourLaneStream(std::uint64_t seed);
-  /// Word w of lane l at 4 w + l (an AVX2 vector per word).
-  std::array<std::uint64_t, 16> state;
-};
-
 /// Which implementation DrawCodes uses (the choice changes no output; tests compare them).
 enum class CodeDrawPath { kFastest, kScalar };
 
 /// For i in [0, n): out[i] = a draw from table in[i] of `tables` (its entries at
 /// kCodeTableSize in[i] ..), from 32 random bits r of `lanes`: entry r >> 24, coin the low 20
-/// bits of r. A call takes ceil(n / 8) steps of `lanes`.
+/// bits of r. Each step of `lanes` gives eight codes (code 2 l of the step from the low half of
+/// lane l's output, code 2 l + 1 from the high half); a call takes ceil(n / 8) steps.
 void DrawCodes(const std::uint8_t* in, int n, const CodeAliasEntry* tables,
                FourLaneStream& lanes, std::uint8_t* out,
                CodeDrawPath path = CodeDrawPath::kFastest);

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "estimator/core/vector_clones.h"
+#include "sim/random/four_lane_stream.h"
 #include "sim/sensors/ziggurat_normal.h"
 
 namespace dve {
@@ -90,24 +91,28 @@ DVE_VECTOR_CLONES void WordsToUnitUniforms(const std::uint16_t* words, std::size
   }
 }
 
-/// Fills `count` 16-bit words from `stream`, four from each 64-bit output (the low ones first).
-void FillWords(std::uint16_t* out, std::size_t count, RandomStream& stream) {
+/// Fills `count` 16-bit words from `lanes`, four from each 64-bit output (the low ones first),
+/// a block at a time.
+void FillWords(std::uint16_t* out, std::size_t count, FourLaneStream& lanes) {
   static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
                 "a draw's 16-bit words are read from memory, low word first");
-  for (std::size_t done = 0; done < count; done += 4) {
-    const std::uint64_t bits = stream.NextU64();
-    std::memcpy(out + done, &bits, std::min<std::size_t>(4, count - done) * sizeof out[0]);
+  constexpr std::size_t kBlockOutputs = 256;
+  std::uint64_t block[kBlockOutputs];
+  for (std::size_t done = 0; done < count; done += 4 * kBlockOutputs) {
+    const std::size_t words = std::min(4 * kBlockOutputs, count - done);
+    FillFromLanes(lanes, block, (words + 3) / 4);
+    std::memcpy(out + done, block, words * sizeof out[0]);
   }
 }
 
 /// Fills `count` floats with independent zero-mean, unit-variance uniforms, one from each
 /// 16-bit word (FillWords), a block of words at a time.
-void FillUnitUniforms(float* out, std::size_t count, RandomStream& stream) {
+void FillUnitUniforms(float* out, std::size_t count, FourLaneStream& lanes) {
   constexpr std::size_t kBlockWords = 1024;
   std::uint16_t words[kBlockWords];
   for (std::size_t done = 0; done < count; done += kBlockWords) {
     const std::size_t n = std::min(kBlockWords, count - done);
-    FillWords(words, n, stream);
+    FillWords(words, n, lanes);
     WordsToUnitUniforms(words, n, out + done);
   }
 }
@@ -162,7 +167,8 @@ cv::Mat GaussianField(cv::Size size, const cv::Mat& kernel, RandomStream& stream
     FillZigguratNormals(white.ptr<float>(0), white.total(), stream);
     return white;
   }
-  FillUnitUniforms(white.ptr<float>(0), white.total(), stream);
+  FourLaneStream lanes(stream.NextU64());
+  FillUnitUniforms(white.ptr<float>(0), white.total(), lanes);
   SmoothSeparable(white, kernel, smooth, column_pass);
   return smooth;
 }
@@ -506,6 +512,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   }
   thread_local Scratch scratch;
   const cv::Mat noise = NoiseField(true_depth.size(), stream, scratch.white, scratch.smooth);
+  FourLaneStream artefact_lanes(stream.NextU64());  // steps 1 and 2
   out.create(true_depth.size(), CV_32FC1);  // every pixel is written below
   // The fates are needed whether or not the caller wants them: without a caller's buffer, a
   // scratch one (a fresh 300 kB image a frame costs page faults).
@@ -607,7 +614,7 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     }
     ValidRow(validity, scratch.view_a.data(), z_row, measured_row, cols, o_row, f_row);
     // 1. and 2.: a random word for every pixel, whether or not it has an artefact.
-    FillWords(words, cols, stream);
+    FillWords(words, cols, artefact_lanes);
     const ArtefactInputs artefact_inputs{z_up,        z_row, z_down,     near_row,
                                          far_row,     grazing_row,   words,
                                          float(jump), float(p_drop), float(p_fly)};

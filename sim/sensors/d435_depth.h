@@ -41,7 +41,9 @@ enum class DepthPixelFate : unsigned char {
 ///      (from the colour camera that is a band of fx (B - color_offset_m)
 ///      (1/z_fore - 1/z_back) pixels, the stereo shadow and the registration hole together);
 ///   5. z rounded to depth_unit_m.
-/// Random numbers are drawn in a fixed order: the noise field row by row, then for each row a
+/// Random numbers come in a fixed order from `stream`: first the noise field's (the seed of a
+/// FourLaneStream that draws it row by row; for white noise, correlation_length_px 0, ziggurat
+/// normals from `stream` itself), then the seed of a FourLaneStream that draws for each row a
 /// 16-bit uniform for every pixel (the draws of steps 1 and 2, taken whether or not the pixel
 /// has an artefact, so that the whole row is decided in vector instructions). The unit's
 /// static errors come from their own stream, once, when the unit is made.
