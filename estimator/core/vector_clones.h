@@ -13,3 +13,19 @@
 #else
 #define DVE_VECTOR_CLONES
 #endif
+
+#if defined(__x86_64__)
+/// DVE_AVX2 before a function written with AVX2 intrinsics (<immintrin.h>): call it only where
+/// Avx2Available(), and give it a scalar twin that computes the same bits, for other
+/// processors.
+#define DVE_AVX2 __attribute__((target("avx2")))
+
+namespace dve {
+/// Whether this processor runs AVX2 code (asked at the first call, not at load time, so that it
+/// also works before a sanitizer runtime's initialisation is done).
+inline bool Avx2Available() {
+  static const bool available = __builtin_cpu_supports("avx2");
+  return available;
+}
+}  // namespace dve
+#endif

@@ -54,7 +54,7 @@ void FillFromLanes(FourLaneStream& lanes, std::uint64_t* out, std::size_t count)
   const std::size_t whole_steps = count / FourLaneStream::kLanes;
   std::size_t done = 0;
 #if defined(__x86_64__)
-  if (avx2::Available()) {
+  if (Avx2Available()) {
     FillFromLanesAvx2(lanes, out, whole_steps);
     done = whole_steps * FourLaneStream::kLanes;
   }

@@ -4,11 +4,10 @@
 // (include only in x86-64 translation units; the functions carry their own target).
 #include <immintrin.h>
 
+#include "estimator/core/vector_clones.h"
 #include "sim/random/four_lane_stream.h"
 
 namespace dve::avx2 {
-
-#define DVE_AVX2 __attribute__((target("avx2")))
 
 /// The four lanes' state, one vector per word of xoshiro256**'s state.
 struct LaneState {
@@ -47,12 +46,6 @@ DVE_AVX2 inline __m256i Step(LaneState& s) {
   s.s2 = _mm256_xor_si256(s.s2, t);
   s.s3 = RotateLeft(s.s3, 45);
   return out;
-}
-
-/// Whether this processor runs AVX2 code.
-inline bool Available() {
-  static const bool available = __builtin_cpu_supports("avx2");
-  return available;
 }
 
 }  // namespace dve::avx2

@@ -129,7 +129,7 @@ void AppendCodeAliasTable(const std::vector<double>& pmf, std::vector<CodeAliasE
 void DrawCodes(const std::uint8_t* in, int n, const CodeAliasEntry* tables,
                FourLaneStream& lanes, std::uint8_t* out, CodeDrawPath path) {
 #if defined(__x86_64__)
-  if (path == CodeDrawPath::kFastest && avx2::Available()) {
+  if (path == CodeDrawPath::kFastest && Avx2Available()) {
     DrawCodesAvx2(in, n, tables, lanes, out);
     return;
   }
