@@ -37,18 +37,24 @@ constexpr float kExactLengthPx = 0.5f;
 /// Running sums of the render along its rows or its columns (lines): knot i of a line holds
 /// the sum of its pixels 0 .. i-1 (whole numbers, exact in float: below 2^24 on lines up to
 /// 65,000 pixels), so a line's integral between any two positions is a difference of two knots
-/// plus the fractions of the end pixels.
+/// plus the fractions of the end pixels. The axis is part of the type, so that the strides of
+/// the row sums' knots are known where they are read.
+template <bool kAlongRows>
 struct LineSums {
-  const LanesF* knots;
-  std::ptrdiff_t line_stride;  ///< from line k to line k + 1
-  std::ptrdiff_t knot_stride;  ///< from knot i to knot i + 1 of a line
-  int length;                  ///< pixels per line
-  int last_line;
+  const LanesF* knots = nullptr;
+  int length = 0;  ///< pixels per line
+  int last_line = 0;
 
-  const LanesF* Line(int k) const { return knots + k * line_stride; }
-  LanesF Knot(const LanesF* line, int i) const { return line[i * knot_stride]; }
+  /// Row sums: a row's length + 1 knots side by side, one row after the other. Column sums:
+  /// knot i of every column side by side (BuildColumnSums).
+  const LanesF* Line(int k) const { return knots + k * (kAlongRows ? length + 1 : 1); }
+  LanesF Knot(const LanesF* line, int i) const {
+    return line[i * (kAlongRows ? 1 : last_line + 1)];
+  }
   LanesF Pixel(const LanesF* line, int i) const { return Knot(line, i + 1) - Knot(line, i); }
 };
+using RowSums = LineSums<true>;
+using ColumnSums = LineSums<false>;
 
 inline Lanes PixelLanes(const std::uint8_t* p) { return Lanes{p[0], p[1], p[2], 0}; }
 // The sums run in integers (one cycle an add, where a float add takes three) and are stored
@@ -70,7 +76,7 @@ inline Lanes InnerPixelLanes(const std::uint8_t* p) {
 }
 
 /// Fills `knots` with the sums along the rows of `bgr` ((cols + 1) knots per row).
-LineSums BuildRowSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
+RowSums BuildRowSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
   const int rows = bgr.rows, cols = bgr.cols;
   knots.resize(static_cast<std::size_t>(rows) * (cols + 1));
   LanesF* knot = knots.data();
@@ -81,12 +87,12 @@ LineSums BuildRowSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
     for (int c = 0; c + 1 < cols; ++c, p += 3) *knot++ = AsFloat(sum += InnerPixelLanes(p));
     *knot++ = AsFloat(sum += PixelLanes(p));
   }
-  return {knots.data(), cols + 1, 1, cols, rows - 1};
+  return {knots.data(), cols, rows - 1};
 }
 
 /// Fills `knots` with the sums down the columns of `bgr`, stored row by row (knot r of
 /// column c at r cols + c), so that they are built in one pass over the image.
-LineSums BuildColumnSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
+ColumnSums BuildColumnSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
   const int rows = bgr.rows, cols = bgr.cols;
   knots.assign(static_cast<std::size_t>(rows + 1) * cols, LanesF{});
   for (int r = 0; r < rows; ++r) {
@@ -95,7 +101,7 @@ LineSums BuildColumnSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
     LanesF* below = knots.data() + static_cast<std::size_t>(r + 1) * cols;
     for (int c = 0; c < cols; ++c, p += 3) below[c] = above[c] + AsFloat(PixelLanes(p));
   }
-  return {knots.data(), 1, cols, rows, cols - 1};
+  return {knots.data(), rows, cols - 1};
 }
 
 /// Where position s [px] falls on a line: pixel i (clamped to the image: beyond it, the
@@ -123,12 +129,10 @@ struct PathIntegral {
   LanesF whole{};
   LanesF part{};
 
-  /// Adds `line`'s integral from s0 to s1 [px] (negative when s1 < s0): with
-  /// P(s) = knot[i] + f pixel[i] the integral from the image's edge, P(s1) - P(s0).
-  void AddRun(const LineSums& sums, const LanesF* line, float s0, float s1) {
-    AddRun(sums, line, At(s0, sums.length), At(s1, sums.length));
-  }
-  void AddRun(const LineSums& sums, const LanesF* line, LinePosition a, LinePosition b) {
+  /// Adds `line`'s integral from a to b (negative when b lies before a): with
+  /// P(s) = knot[i] + f pixel[i] the integral from the image's edge, P(b) - P(a).
+  template <class Sums>
+  void AddRun(const Sums& sums, const LanesF* line, LinePosition a, LinePosition b) {
     whole += sums.Knot(line, b.i) - sums.Knot(line, a.i);
     part += b.f * sums.Pixel(line, b.i) - a.f * sums.Pixel(line, a.i);
   }
@@ -195,7 +199,8 @@ SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_
 /// uniform in time, from the sums along its major axis. The lines it crosses split it into
 /// runs; a wide path's mean is the sum of the runs' exact integrals over d_along, a narrow
 /// one's the runs' middle pixels weighted by their share of the path.
-[[gnu::always_inline]] inline LanesF MeanAlongPath(const LineSums& sums, const RowPaths& paths,
+template <class Sums>
+[[gnu::always_inline]] inline LanesF MeanAlongPath(const Sums& sums, const RowPaths& paths,
                                                   int c) {
   const float s0 = paths.along[c], t0 = paths.across[c];
   const float ds = paths.d_along[c], dt = paths.d_across[c];
@@ -231,7 +236,7 @@ SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_
 
 /// MeanAlongPath as a call, for the loop where it is the rare case: inlined there as well, it
 /// would crowd the common case's registers.
-[[gnu::noinline]] LanesF MeanAlongPathCall(const LineSums& sums, const RowPaths& paths, int c) {
+[[gnu::noinline]] LanesF MeanAlongPathCall(const RowSums& sums, const RowPaths& paths, int c) {
   return MeanAlongPath(sums, paths, c);
 }
 
@@ -389,8 +394,8 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
     return;
   }
   thread_local Scratch scratch;
-  const LineSums row_sums = BuildRowSums(render_bgr, scratch.row_knots);
-  LineSums column_sums{};  // built when a path first runs along the columns
+  const RowSums row_sums = BuildRowSums(render_bgr, scratch.row_knots);
+  ColumnSums column_sums;  // built when a path first runs along the columns
   bool have_column_sums = false;
   const ImageMotion motion(k, twist, timing.exposure_s);
   scratch.xs.resize(cols);
@@ -415,8 +420,8 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
     // pitches), goes path by path.
     if (counts.vertical > 0 || 4 * counts.crossing > cols) {
       for (int c = 0; c < cols; ++c) {
-        const LineSums& sums = paths.vertical[c] != 0.0f ? column_sums : row_sums;
-        const LanesF mean = MeanAlongPath(sums, paths, c);
+        const LanesF mean = paths.vertical[c] != 0.0f ? MeanAlongPath(column_sums, paths, c)
+                                                      : MeanAlongPath(row_sums, paths, c);
         c + 1 < cols ? StorePixel<true>(mean, o + 3 * c) : StorePixel<false>(mean, o + 3 * c);
       }
       continue;
