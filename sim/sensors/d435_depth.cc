@@ -223,6 +223,9 @@ struct Scratch {
   std::vector<float> column_near, column_far, near_row, far_row;
   std::vector<std::uint16_t> words;     ///< a random word per pixel of a row
   std::vector<std::int32_t> artefacts;  ///< ArtefactRow's outcome per pixel of a row
+  /// A row's fates while they are decided, in 32 bits: the vector code that decides them then
+  /// needs no narrowing to bytes until the row is done.
+  std::vector<std::int32_t> fates;
   std::vector<float> covered_from;  ///< OcclusionRow's running minimum
   std::vector<double> xs, ys;
   std::vector<float> xs_f;
@@ -328,7 +331,7 @@ struct Validity {
 /// vectorises (ArtefactRow then applies the artefacts).
 DVE_VECTOR_CLONES
 void ValidRow(const Validity& v, const float* view_a, const float* z, const float* measured,
-              int n, float* out, std::uint8_t* fate) {
+              int n, float* out, std::int32_t* fate) {
   // Written with all-ones/all-zeros integer masks instead of conditions: GCC vectorises
   // that, not a chain of ?: (control flow).
   constexpr std::int32_t kNone = int(DepthPixelFate::kNoReturn);
@@ -351,9 +354,8 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
     const std::int32_t band = band_on & ~unseen & mask(az < f_band);
     const std::int32_t in_range = mask((mc >= min_range) & (mc <= max_range));
     // No return, else unseen, else the band, else out of range, else valid.
-    fate[c] = static_cast<std::uint8_t>((~hit & kNone) | (hit & unseen & kUnseen) |
-                                        (hit & band & kBand) |
-                                        (hit & ~unseen & ~band & ~in_range & kOut));
+    fate[c] = (~hit & kNone) | (hit & unseen & kUnseen) | (hit & band & kBand) |
+              (hit & ~unseen & ~band & ~in_range & kOut);
     std::int32_t out_bits;  // the measured depth where valid, else +0.0f (all bits zero)
     std::memcpy(&out_bits, &mc, sizeof out_bits);
     out_bits &= hit & ~unseen & ~band & in_range;
@@ -361,11 +363,17 @@ void ValidRow(const Validity& v, const float* view_a, const float* z, const floa
   }
 }
 
+/// A row's fates as the bytes of the fate image.
+DVE_VECTOR_CLONES
+void NarrowFates(const std::int32_t* fates, int n, std::uint8_t* out) {
+  for (int c = 0; c < n; ++c) out[c] = static_cast<std::uint8_t>(fates[c]);
+}
+
 /// Whether ValidRow found the pixel unseen by the depth imagers (left band, outside the left
 /// imager's view): an artefact then leaves its fate and its depth 0 as they are.
-inline bool Unseen(std::uint8_t fate) {
-  return (fate == std::uint8_t(DepthPixelFate::kLeftBand)) |
-         (fate == std::uint8_t(DepthPixelFate::kOutsideDepthView));
+inline bool Unseen(std::int32_t fate) {
+  return (fate == std::int32_t(DepthPixelFate::kLeftBand)) |
+         (fate == std::int32_t(DepthPixelFate::kOutsideDepthView));
 }
 
 /// What steps 1 and 2 do to one pixel.
@@ -413,17 +421,17 @@ void ArtefactRow(const ArtefactInputs& in, int n, std::int32_t* artefact) {
 /// outside-view fates stand: those pixels have depth 0 already), branch-free, and flags the
 /// flying pixels for the caller.
 DVE_VECTOR_CLONES
-void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std::uint8_t* fate,
+void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std::int32_t* fate,
                            std::uint8_t* flying) {
   const auto removed = [artefact](int c) {
     return (artefact[c] == kDropout) | (artefact[c] == kHole);
   };
   for (int c = 0; c < n; ++c) out[c] = removed(c) ? 0.0f : out[c];
   for (int c = 0; c < n; ++c) {
-    const std::uint8_t prior = fate[c];
-    const std::uint8_t removed_as = artefact[c] == kDropout
-                                        ? std::uint8_t(DepthPixelFate::kEdgeDropout)
-                                        : std::uint8_t(DepthPixelFate::kGrazingHole);
+    const std::int32_t prior = fate[c];
+    const std::int32_t removed_as = artefact[c] == kDropout
+                                        ? std::int32_t(DepthPixelFate::kEdgeDropout)
+                                        : std::int32_t(DepthPixelFate::kGrazingHole);
     fate[c] = (removed(c) & !Unseen(prior)) ? removed_as : prior;
     flying[c] = static_cast<std::uint8_t>(artefact[c] == kFlying);
   }
@@ -443,7 +451,7 @@ void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std:
 /// this shadow: its shift c is smaller than c - B in magnitude, in the same direction.
 DVE_VECTOR_CLONES
 void OcclusionRow(const float* z, const float* xs, float shift, float reach, int n,
-                  float* right_x, float* covered_from, float* out, std::uint8_t* fate) {
+                  float* right_x, float* covered_from, float* out, std::int32_t* fate) {
   for (int c = 0; c < n; ++c) {
     // No return: +infinity, so that it never covers anything. The division is done for every
     // pixel and its result selected, so that the loop vectorises.
@@ -476,7 +484,7 @@ void OcclusionRow(const float* z, const float* xs, float shift, float reach, int
   };
   for (c = 0; c < n; ++c) out[c] = hidden(c) ? 0.0f : out[c];
   for (c = 0; c < n; ++c) {
-    fate[c] = hidden(c) ? std::uint8_t(DepthPixelFate::kOcclusionShadow) : fate[c];
+    fate[c] = hidden(c) ? std::int32_t(DepthPixelFate::kOcclusionShadow) : fate[c];
   }
 }
 
@@ -541,6 +549,8 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
   }
   scratch.words.resize(cols);
   scratch.artefacts.resize(cols);
+  scratch.fates.resize(cols);
+  std::int32_t* const fates = scratch.fates.data();
 
   // Configuration in locals: the compiler cannot keep members in registers across the byte
   // stores below.
@@ -612,14 +622,14 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
     } else {
       std::fill(grazing_row, grazing_row + cols, kNotGrazing);
     }
-    ValidRow(validity, scratch.view_a.data(), z_row, measured_row, cols, o_row, f_row);
+    ValidRow(validity, scratch.view_a.data(), z_row, measured_row, cols, o_row, fates);
     // 1. and 2.: a random word for every pixel, whether or not it has an artefact.
     FillWords(words, cols, artefact_lanes);
     const ArtefactInputs artefact_inputs{z_up,        z_row, z_down,     near_row,
                                          far_row,     grazing_row,   words,
                                          float(jump), float(p_drop), float(p_fly)};
     ArtefactRow(artefact_inputs, cols, artefacts);
-    ApplyDropoutsAndHoles(artefacts, cols, o_row, f_row, flying_row);
+    ApplyDropoutsAndHoles(artefacts, cols, o_row, fates, flying_row);
     // The flying pixels: a depth between the nearest and the farthest, measured again (steps
     // 3 and 5) and checked against the range (4).
     for (int c = NextFlagged(flying_row, 0, cols); c < cols;
@@ -629,18 +639,19 @@ void D435DepthModel::Apply(const cv::Mat& true_depth, const CameraIntrinsics& k,
       const double z_measured =
           measure(z_near + (u - p_drop) / p_fly * (z_far - z_near), n_row[c], s_row[c]);
       DepthPixelFate outcome = DepthPixelFate::kFlyingPixel;
-      if (Unseen(f_row[c])) {
-        outcome = static_cast<DepthPixelFate>(f_row[c]);
+      if (Unseen(fates[c])) {
+        outcome = static_cast<DepthPixelFate>(fates[c]);
       } else if (!(z_measured >= min_range && z_measured <= max_range)) {
         outcome = DepthPixelFate::kOutOfRange;
       }
-      f_row[c] = std::uint8_t(outcome);
+      fates[c] = std::int32_t(outcome);
       o_row[c] = outcome == DepthPixelFate::kFlyingPixel ? static_cast<float>(z_measured) : 0.0f;
     }
     if (occlusion) {
       OcclusionRow(z_row, scratch.xs_f.data(), shift, occlusion_reach, cols,
-                   scratch.right_x.data(), scratch.covered_from.data(), o_row, f_row);
+                   scratch.right_x.data(), scratch.covered_from.data(), o_row, fates);
     }
+    NarrowFates(fates, cols, f_row);
   }
 }
 
