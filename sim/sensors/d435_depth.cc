@@ -118,18 +118,51 @@ void FillUnitUniforms(float* out, std::size_t count, FourLaneStream& lanes) {
 }
 
 /// One line of a symmetric filter: out[c] = sum over |j| <= radius of taps[|j|] centre[c + j
-/// tap_stride], for c < n (taps[0] is the kernel's centre). The taps are taken in pairs, and
-/// each is one pass over the line, so that the loops vectorise across c: tap_stride 1 filters
-/// along a row, the row stride down the columns.
+/// tap_stride], for c < n (taps[0] is the kernel's centre), summed as taps[0] centre[c], then
+/// + taps[j] (before + after) for j = 1 .. radius. The loop vectorises across c: tap_stride 1
+/// filters along a row, the row stride down the columns.
+template <int kRadius>
+DVE_VECTOR_CLONES void FilterSymmetricFixed(const float* __restrict centre,
+                                            std::ptrdiff_t tap_stride,
+                                            const float* __restrict taps, int n,
+                                            float* __restrict out) {
+  float weights[kRadius + 1];
+  for (int j = 0; j <= kRadius; ++j) weights[j] = taps[j];
+  for (int c = 0; c < n; ++c) {
+    float sum = weights[0] * centre[c];
+    for (int j = 1; j <= kRadius; ++j) {
+      sum += weights[j] * (centre[c - j * tap_stride] + centre[c + j * tap_stride]);
+    }
+    out[c] = sum;
+  }
+}
+
+/// The same for any radius: one pass over the line per pair of taps.
 DVE_VECTOR_CLONES
-void FilterSymmetric(const float* __restrict centre, std::ptrdiff_t tap_stride,
-                     const float* __restrict taps, int radius, int n, float* __restrict out) {
+void FilterSymmetricAnyRadius(const float* __restrict centre, std::ptrdiff_t tap_stride,
+                              const float* __restrict taps, int radius, int n,
+                              float* __restrict out) {
   for (int c = 0; c < n; ++c) out[c] = taps[0] * centre[c];
   for (int j = 1; j <= radius; ++j) {
     const float weight = taps[j];
     const float* before = centre - j * tap_stride;
     const float* after = centre + j * tap_stride;
     for (int c = 0; c < n; ++c) out[c] += weight * (before[c] + after[c]);
+  }
+}
+
+/// FilterSymmetricFixed for the radii of correlation lengths up to 2 px (the taps then stay
+/// in registers), else FilterSymmetricAnyRadius: the same sums either way.
+void FilterSymmetric(const float* centre, std::ptrdiff_t tap_stride, const float* taps,
+                     int radius, int n, float* out) {
+  switch (radius) {
+    case 1: return FilterSymmetricFixed<1>(centre, tap_stride, taps, n, out);
+    case 2: return FilterSymmetricFixed<2>(centre, tap_stride, taps, n, out);
+    case 3: return FilterSymmetricFixed<3>(centre, tap_stride, taps, n, out);
+    case 4: return FilterSymmetricFixed<4>(centre, tap_stride, taps, n, out);
+    case 5: return FilterSymmetricFixed<5>(centre, tap_stride, taps, n, out);
+    case 6: return FilterSymmetricFixed<6>(centre, tap_stride, taps, n, out);
+    default: return FilterSymmetricAnyRadius(centre, tap_stride, taps, radius, n, out);
   }
 }
 

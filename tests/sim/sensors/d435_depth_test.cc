@@ -9,6 +9,7 @@
 #include <utility>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace dve {
 namespace {
@@ -69,6 +70,51 @@ TEST(D435DepthTest, StandardDeviationOnAPlaneMatchesSigmaZ) {
     const double d = config.stereo_focal_px * config.baseline_m / z;
     const double bias = z * std::pow(config.subpixel_sigma_px / d, 2);
     EXPECT_NEAR(mean[0] - z, bias, 4.0 * sigma_z / std::sqrt(10000.0) + 5e-4) << "z = " << z;
+  }
+}
+
+// The correlation of the temporal noise between pixels d apart along a row and down a column,
+// against that of white noise smoothed with the model's kernel: sum_i g_i g_(i+d) / sum_i g_i^2
+// for the sampled Gaussian g of correlation_length_px (radius ceil(3 sigma)). Sigma 1.5 px
+// (the default) and 3 px take the model's two filter loops (fixed radius up to 6, any radius).
+TEST(D435DepthTest, TemporalNoiseHasTheCorrelationOfItsKernel) {
+  for (const double sigma_px : {1.5, 3.0}) {
+    DepthNoiseConfig config;
+    config.correlation_length_px = sigma_px;
+    const D435DepthModel model(config);
+    const double z = 1.0;
+    RandomStream stream(5, "depth");
+    const int radius = static_cast<int>(std::ceil(3.0 * sigma_px));
+    const cv::Mat g = cv::getGaussianKernel(2 * radius + 1, sigma_px, CV_64F);
+    const auto expected = [&](int d) {
+      double lagged = 0.0, zero = 0.0;
+      for (int i = 0; i + d < g.rows; ++i) lagged += g.at<double>(i) * g.at<double>(i + d);
+      for (int i = 0; i < g.rows; ++i) zero += g.at<double>(i) * g.at<double>(i);
+      return lagged / zero;
+    };
+    // Sums over the central part of 8 frames of a plane at 1 m (sigma_z 4.2 mm, against the
+    // 1 mm depth step and 1/32 px disparity step, whose white error lowers each correlation by
+    // about 1.5 %).
+    double sum_sq = 0.0, along_row[4] = {}, down_column[4] = {};
+    for (int frame = 0; frame < 8; ++frame) {
+      const cv::Mat depth = model.Apply(Plane(z), Colour640x480(), stream);
+      for (int r = 60; r < 420; ++r) {
+        for (int c = 60; c < 580; ++c) {
+          const double e = depth.at<float>(r, c) - z;
+          sum_sq += e * e;
+          for (int d = 1; d <= 3; ++d) {
+            along_row[d] += e * (depth.at<float>(r, c + d) - z);
+            down_column[d] += e * (depth.at<float>(r + d, c) - z);
+          }
+        }
+      }
+    }
+    for (int d = 1; d <= 3; ++d) {
+      EXPECT_NEAR(along_row[d] / sum_sq, expected(d), 0.03)
+          << "sigma " << sigma_px << ", lag " << d;
+      EXPECT_NEAR(down_column[d] / sum_sq, expected(d), 0.03)
+          << "sigma " << sigma_px << ", lag " << d;
+    }
   }
 }
 
