@@ -153,13 +153,13 @@ struct RowPaths {
   const float* vertical;          ///< 1 where the major axis is the columns, else 0
 };
 
-/// The paths of a row whose paths all run along the rows that are wide and stay on one line
-/// (most of them), with their two ends as MeanAlongPath finds them (At), as knots of the row
-/// sums: computed for the whole row at once, so that it vectorises. single[c] = 0 for the other
-/// paths.
+/// In a row whose paths all run along the rows: the paths that are wide and stay on one line
+/// (most of them), with their two ends as MeanAlongPath finds them (At) and the ends' pixels as
+/// indices into the row sums' knots, computed for the whole row at once so that it vectorises.
+/// single[c] = 0 for the other paths.
 struct SingleRuns {
   const std::int32_t* single;
-  const std::int32_t* start_knot;  ///< the start's pixel, as an index into the row sums' knots
+  const std::int32_t* start_knot;
   const float* start_f;
   const std::int32_t* end_knot;
   const float* end_f;
