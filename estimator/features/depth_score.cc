@@ -50,7 +50,7 @@ void Eq1Row(const float* __restrict up, const float* __restrict mid,
       const float laplacian = zl + zr + zu + zd - n * z;
       const float score = laplacian - k * (zl * zl + zr * zr + zu * zu + zd * zd);
       lap_row[u] = valid ? laplacian : 0.0f;
-      clip_row[u] = valid & (score > 0.0f) ? score : 0.0f;
+      clip_row[u] = (valid & (score > 0.0f)) ? score : 0.0f;
     }
     return;
   }
@@ -64,7 +64,7 @@ void Eq1Row(const float* __restrict up, const float* __restrict mid,
     const float score =
         laplacian - k * (a * a + b * b + c * c + d * d + e * e + f * f + g * g + h * h);
     lap_row[u] = valid ? laplacian : 0.0f;
-    clip_row[u] = valid & (score > 0.0f) ? score : 0.0f;
+    clip_row[u] = (valid & (score > 0.0f)) ? score : 0.0f;
   }
 }
 
