@@ -129,12 +129,27 @@ struct PathIntegral {
   LanesF whole{};
   LanesF part{};
 
-  /// Adds `line`'s integral from a to b (negative when b lies before a): with
-  /// P(s) = knot[i] + f pixel[i] the integral from the image's edge, P(b) - P(a).
+  /// `line`'s integral from a to b (negative when b lies before a): with P(s) = knot[i] +
+  /// f pixel[i] the integral from the image's edge, P(b) - P(a), as its whole pixels and its
+  /// end pixels' fractions.
+  template <class Sums>
+  static LanesF Whole(const Sums& sums, const LanesF* line, LinePosition a, LinePosition b) {
+    return sums.Knot(line, b.i) - sums.Knot(line, a.i);
+  }
+  template <class Sums>
+  static LanesF Part(const Sums& sums, const LanesF* line, LinePosition a, LinePosition b) {
+    return b.f * sums.Pixel(line, b.i) - a.f * sums.Pixel(line, a.i);
+  }
+  /// A path of one run: its integral without the sums' zero starts (a float + 0 is not free).
+  template <class Sums>
+  static LanesF OneRun(const Sums& sums, const LanesF* line, LinePosition a, LinePosition b) {
+    return Whole(sums, line, a, b) + Part(sums, line, a, b);
+  }
+
   template <class Sums>
   void AddRun(const Sums& sums, const LanesF* line, LinePosition a, LinePosition b) {
-    whole += sums.Knot(line, b.i) - sums.Knot(line, a.i);
-    part += b.f * sums.Pixel(line, b.i) - a.f * sums.Pixel(line, a.i);
+    whole += Whole(sums, line, a, b);
+    part += Part(sums, line, a, b);
   }
   LanesF Sum() const { return whole + part; }
 };
@@ -432,13 +447,12 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
                                            scratch.run_floats.data());
     const auto mean = [&](int c) {
       if (runs.single[c] == 0) return MeanAlongPathCall(row_sums, paths, c);
-      // MeanAlongPath's wide case with one run, its ends known (PathIntegral::AddRun).
-      const LanesF* start = row_sums.knots + runs.start_knot[c];
-      const LanesF* end = row_sums.knots + runs.end_knot[c];
-      const LanesF whole = end[0] - start[0];
-      const LanesF part =
-          runs.end_f[c] * (end[1] - end[0]) - runs.start_f[c] * (start[1] - start[0]);
-      return (whole + part) * paths.inv_d_along[c];
+      // MeanAlongPath's wide case with one run, its ends known: a row's knots follow the
+      // previous row's, so a knot index is a position on line 0.
+      return PathIntegral::OneRun(row_sums, row_sums.Line(0),
+                                  {runs.start_knot[c], runs.start_f[c]},
+                                  {runs.end_knot[c], runs.end_f[c]}) *
+             paths.inv_d_along[c];
     };
     for (int c = 0; c < cols; ++c) {
       const LanesF m = mean(c);
