@@ -94,7 +94,9 @@ RowSums BuildRowSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
 /// column c at r cols + c), so that they are built in one pass over the image.
 ColumnSums BuildColumnSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
   const int rows = bgr.rows, cols = bgr.cols;
-  knots.assign(static_cast<std::size_t>(rows + 1) * cols, LanesF{});
+  // resize, not assign: every knot is written below (zeroing 5 MB first costs as much again).
+  knots.resize(static_cast<std::size_t>(rows + 1) * cols);
+  std::fill(knots.begin(), knots.begin() + cols, LanesF{});
   for (int r = 0; r < rows; ++r) {
     const std::uint8_t* p = bgr.ptr<std::uint8_t>(r);
     const LanesF* above = knots.data() + static_cast<std::size_t>(r) * cols;
@@ -210,13 +212,81 @@ SingleRuns FillSingleRuns(const RowPaths& paths, int cols, int rows, std::int32_
   return runs;
 }
 
+/// Where the paths of one row cross the lines of their major axis, found for the whole row at
+/// once, so that it vectorises: crossing j of path c (the point where it crosses line
+/// first + j + 1/2, as MeanAlongPath's At finds it) is at [j cols + c], for j < listed. A row
+/// that goes path by path crosses lines by the handful, and finding a crossing costs more
+/// than integrating its run.
+struct Crossings {
+  static constexpr int kMaxListed = 8;
+  const std::int32_t* i = nullptr;
+  const float* f = nullptr;
+  int cols = 0;
+  int listed = 0;  ///< 0: none are listed (MeanAlongPath finds them itself)
+  LinePosition At(int j, int c) const { return {i[j * cols + c], f[j * cols + c]}; }
+};
+
+/// A path's lines (MeanAlongPath's first and last) and the sums' length along them, for a
+/// path starting `t0` across and moving `dt` across, down the columns if `down`.
+struct PathLines {
+  int first, last, length;
+};
+inline PathLines LinesOf(float t0, float dt, bool down, int cols, int rows) {
+  const int last_line = down ? cols - 1 : rows - 1;
+  return {LineOf(t0, last_line), LineOf(t0 + dt, last_line), down ? rows : cols};
+}
+
+/// The most lines any path of the row crosses (RowPaths' arrays as pointers that alias
+/// nothing, so that the loop vectorises).
+DVE_VECTOR_CLONES
+int MostCrossingsLoop(const float* __restrict across, const float* __restrict d_across,
+                      const float* __restrict vertical, int cols, int rows) {
+  int most = 0;
+  for (int c = 0; c < cols; ++c) {
+    const PathLines lines = LinesOf(across[c], d_across[c], vertical[c] != 0.0f, cols, rows);
+    most = std::max(most, lines.last - lines.first);
+  }
+  return most;
+}
+
+/// Crossing j of every path of the row (paths that cross fewer lines get a position that is
+/// never read).
+DVE_VECTOR_CLONES
+void FillCrossingLoop(const float* __restrict along, const float* __restrict across,
+                      const float* __restrict d_along, const float* __restrict d_across,
+                      const float* __restrict vertical, int cols, int rows, int j,
+                      std::int32_t* __restrict i, float* __restrict f) {
+  for (int c = 0; c < cols; ++c) {
+    const float t0 = across[c], dt = d_across[c];
+    const PathLines lines = LinesOf(t0, dt, vertical[c] != 0.0f, cols, rows);
+    const float along_per_across = lines.first < lines.last ? d_along[c] / dt : 0.0f;
+    const int k = lines.first + j;
+    const LinePosition end = At(along[c] + (k + 0.5f - t0) * along_per_across, lines.length);
+    i[c] = end.i, f[c] = end.f;
+  }
+}
+
+/// The Crossings of one row's `paths` in an image of `cols` x `rows`; `ints` and `floats` hold
+/// Crossings::kMaxListed cols values each.
+Crossings FillCrossings(const RowPaths& paths, int cols, int rows, std::int32_t* ints,
+                        float* floats) {
+  const int listed = std::min(
+      Crossings::kMaxListed,
+      MostCrossingsLoop(paths.across, paths.d_across, paths.vertical, cols, rows));
+  for (int j = 0; j < listed; ++j) {
+    FillCrossingLoop(paths.along, paths.across, paths.d_along, paths.d_across, paths.vertical,
+                     cols, rows, j, ints + j * cols, floats + j * cols);
+  }
+  return {ints, floats, cols, listed};
+}
+
 /// The mean of the render (taken as constant over each pixel, borders extended) along path c,
 /// uniform in time, from the sums along its major axis. The lines it crosses split it into
 /// runs; a wide path's mean is the sum of the runs' exact integrals over d_along, a narrow
 /// one's the runs' middle pixels weighted by their share of the path.
 template <class Sums>
 [[gnu::always_inline]] inline LanesF MeanAlongPath(const Sums& sums, const RowPaths& paths,
-                                                  int c) {
+                                                  const Crossings& crossings, int c) {
   const float s0 = paths.along[c], t0 = paths.across[c];
   const float ds = paths.d_along[c], dt = paths.d_across[c];
   const int first = LineOf(t0, sums.last_line), last = LineOf(t0 + dt, sums.last_line);
@@ -227,7 +297,10 @@ template <class Sums>
     // Only paths that cross a line divide: dt > 0 here.
     const float along_per_across = first < last ? ds / dt : 0.0f;
     for (int k = first; k < last; ++k) {  // the run on line k ends where it crosses k + 1/2
-      const LinePosition end = At(s0 + (k + 0.5f - t0) * along_per_across, sums.length);
+      const LinePosition end =
+          k - first < crossings.listed
+              ? crossings.At(k - first, c)
+              : At(s0 + (k + 0.5f - t0) * along_per_across, sums.length);
       integral.AddRun(sums, sums.Line(k), start, end);
       start = end;
     }
@@ -252,7 +325,7 @@ template <class Sums>
 /// MeanAlongPath as a call, for the loop where it is the rare case: inlined there as well, it
 /// would crowd the common case's registers.
 [[gnu::noinline]] LanesF MeanAlongPathCall(const RowSums& sums, const RowPaths& paths, int c) {
-  return MeanAlongPath(sums, paths, c);
+  return MeanAlongPath(sums, paths, Crossings{}, c);
 }
 
 /// How many of a row's paths run along the columns, and how many cross a line.
@@ -340,6 +413,8 @@ struct Scratch {
   std::vector<float> paths;  ///< one row's RowPaths
   std::vector<std::int32_t> run_ints;  ///< one row's SingleRuns
   std::vector<float> run_floats;
+  std::vector<std::int32_t> crossing_ints;  ///< one row's Crossings
+  std::vector<float> crossing_floats;
 };
 
 /// Rounds the three channels of `mean` half up into o[0..2], clamped to [0, 255] (which only
@@ -418,6 +493,8 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
   scratch.paths.resize(6 * static_cast<std::size_t>(cols));
   scratch.run_ints.resize(3 * static_cast<std::size_t>(cols));
   scratch.run_floats.resize(2 * static_cast<std::size_t>(cols));
+  scratch.crossing_ints.resize(Crossings::kMaxListed * static_cast<std::size_t>(cols));
+  scratch.crossing_floats.resize(Crossings::kMaxListed * static_cast<std::size_t>(cols));
   for (int r = 0; r < rows; ++r) {
     // The path runs from q - flow (row_time - T/2) to q - flow (row_time + T/2).
     const double row_time = (r - 0.5 * (rows - 1)) * timing.row_readout_s;
@@ -434,9 +511,13 @@ void IntegrateExposure(const cv::Mat& render_bgr, const cv::Mat& true_depth,
     // A row with paths down the columns, or whose paths mostly cross lines (a camera that
     // pitches), goes path by path.
     if (counts.vertical > 0 || 4 * counts.crossing > cols) {
+      const Crossings crossings =
+          FillCrossings(paths, cols, rows, scratch.crossing_ints.data(),
+                        scratch.crossing_floats.data());
       for (int c = 0; c < cols; ++c) {
-        const LanesF mean = paths.vertical[c] != 0.0f ? MeanAlongPath(column_sums, paths, c)
-                                                      : MeanAlongPath(row_sums, paths, c);
+        const LanesF mean = paths.vertical[c] != 0.0f
+                                ? MeanAlongPath(column_sums, paths, crossings, c)
+                                : MeanAlongPath(row_sums, paths, crossings, c);
         c + 1 < cols ? StorePixel<true>(mean, o + 3 * c) : StorePixel<false>(mean, o + 3 * c);
       }
       continue;
