@@ -94,7 +94,7 @@ RowSums BuildRowSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
 /// column c at r cols + c), so that they are built in one pass over the image.
 ColumnSums BuildColumnSums(const cv::Mat& bgr, std::vector<LanesF>& knots) {
   const int rows = bgr.rows, cols = bgr.cols;
-  // resize, not assign: every knot is written below (zeroing 5 MB first costs as much again).
+  // Every knot but the first line's is written below: nothing else to zero.
   knots.resize(static_cast<std::size_t>(rows + 1) * cols);
   std::fill(knots.begin(), knots.begin() + cols, LanesF{});
   for (int r = 0; r < rows; ++r) {
@@ -283,7 +283,8 @@ Crossings FillCrossings(const RowPaths& paths, int cols, int rows, std::int32_t*
 /// The mean of the render (taken as constant over each pixel, borders extended) along path c,
 /// uniform in time, from the sums along its major axis. The lines it crosses split it into
 /// runs; a wide path's mean is the sum of the runs' exact integrals over d_along, a narrow
-/// one's the runs' middle pixels weighted by their share of the path.
+/// one's the runs' middle pixels weighted by their share of the path. `crossings`: the wide
+/// paths' first crossings, when they were found beforehand.
 template <class Sums>
 [[gnu::always_inline]] inline LanesF MeanAlongPath(const Sums& sums, const RowPaths& paths,
                                                   const Crossings& crossings, int c) {
