@@ -9,6 +9,7 @@ add_library(dve_sensors
   imu_model.cc
   low_light_camera.cc
   motion_blur.cc
+  smallest_to_the_right.cc
   ziggurat_normal.cc)
 target_include_directories(dve_sensors PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dve_sensors PUBLIC dve_core dve_random dve_scenario_config Eigen3::Eigen

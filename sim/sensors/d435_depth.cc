@@ -12,11 +12,8 @@
 
 #include "estimator/core/vector_clones.h"
 #include "sim/random/four_lane_stream.h"
+#include "sim/sensors/smallest_to_the_right.h"
 #include "sim/sensors/ziggurat_normal.h"
-
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
 
 namespace dve {
 namespace {
@@ -472,64 +469,6 @@ void ApplyDropoutsAndHoles(const std::int32_t* artefact, int n, float* out, std:
     fate[c] = (removed(c) & !Unseen(prior)) ? removed_as : prior;
     flying[c] = static_cast<std::uint8_t>(artefact[c] == kFlying);
   }
-}
-
-/// covered_from[c] = the smallest x[c'] for c' > c (+infinity for the last pixel): the scan
-/// from the right, in blocks of four, so that only one min per block is a serial dependency
-/// (the scan is otherwise a chain of n dependent mins).
-void SmallestToTheRightScalar(const float* x, int n, float* covered_from) {
-  float running = std::numeric_limits<float>::infinity();
-  int c = n - 1;
-  for (; c >= 3; c -= 4) {
-    const float x3 = x[c], x2 = x[c - 1], x1 = x[c - 2];
-    const float m2 = x3, m1 = std::min(m2, x2), m0 = std::min(m1, x1);
-    covered_from[c] = running;
-    covered_from[c - 1] = std::min(running, m2);
-    covered_from[c - 2] = std::min(running, m1);
-    covered_from[c - 3] = std::min(running, m0);
-    running = std::min(running, std::min(m0, x[c - 3]));
-  }
-  for (; c >= 0; --c) {
-    covered_from[c] = running;
-    running = std::min(running, x[c]);
-  }
-}
-
-#if defined(__x86_64__)
-/// SmallestToTheRightScalar in blocks of eight (the same values: a minimum does not depend on
-/// the order). Along most of a row x rises from pixel to pixel (one surface, seen further
-/// right); where it rises through x[b + 1 .. b + 7], the smallest right of each pixel c of the
-/// block is min(x[c + 1], the smallest beyond the block): one vector min. Other blocks (a
-/// nearer surface begins, a pixel without return) take the scalar scan.
-DVE_AVX2 void SmallestToTheRightAvx2(const float* x, int n, float* covered_from) {
-  float running = std::numeric_limits<float>::infinity();
-  const auto scalar_step = [&](int c) {
-    covered_from[c] = running;
-    running = std::min(running, x[c]);
-  };
-  int c = n - 1;
-  for (; c >= 0 && c + 9 >= n; --c) scalar_step(c);  // a block reads up to x[c + 2]
-  for (; c >= 7; c -= 8) {
-    const int b = c - 7;
-    const __m256 next = _mm256_loadu_ps(x + b + 1);     // x[b + 1 .. b + 8]
-    const __m256 after = _mm256_loadu_ps(x + b + 2);    // x[b + 2 .. b + 9]
-    const int rising = _mm256_movemask_ps(_mm256_cmp_ps(next, after, _CMP_LE_OQ)) & 0x3F;
-    if (rising == 0x3F) {
-      _mm256_storeu_ps(covered_from + b, _mm256_min_ps(next, _mm256_set1_ps(running)));
-      running = std::min(running, std::min(x[b], x[b + 1]));
-    } else {
-      for (int j = c; j >= b; --j) scalar_step(j);
-    }
-  }
-  for (; c >= 0; --c) scalar_step(c);
-}
-#endif
-
-void SmallestToTheRight(const float* x, int n, float* covered_from) {
-#if defined(__x86_64__)
-  if (Avx2Available()) return SmallestToTheRightAvx2(x, n, covered_from);
-#endif
-  SmallestToTheRightScalar(x, n, covered_from);
 }
 
 /// Step 4's occlusion test for one row: a pixel is hidden from the right imager when a pixel
