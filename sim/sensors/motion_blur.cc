@@ -125,6 +125,12 @@ inline int LineOf(float t, int last_line) {
   return std::clamp(static_cast<int>(t + 0.5f), 0, last_line);
 }
 
+/// Where a path starting at (s0, t0) [px], moving `along_per_across` along per pixel across,
+/// crosses line k + 1/2 (At on a line of `length` pixels).
+inline LinePosition CrossingOf(float s0, float t0, float along_per_across, int k, int length) {
+  return At(s0 + (k + 0.5f - t0) * along_per_across, length);
+}
+
 /// The integral of the render along a path, as an exact integer part (whole pixels) and the
 /// float fractions of the end pixels of each run.
 struct PathIntegral {
@@ -260,8 +266,8 @@ void FillCrossingLoop(const float* __restrict along, const float* __restrict acr
     const float t0 = across[c], dt = d_across[c];
     const PathLines lines = LinesOf(t0, dt, vertical[c] != 0.0f, cols, rows);
     const float along_per_across = lines.first < lines.last ? d_along[c] / dt : 0.0f;
-    const int k = lines.first + j;
-    const LinePosition end = At(along[c] + (k + 0.5f - t0) * along_per_across, lines.length);
+    const LinePosition end =
+        CrossingOf(along[c], t0, along_per_across, lines.first + j, lines.length);
     i[c] = end.i, f[c] = end.f;
   }
 }
@@ -298,10 +304,9 @@ template <class Sums>
     // Only paths that cross a line divide: dt > 0 here.
     const float along_per_across = first < last ? ds / dt : 0.0f;
     for (int k = first; k < last; ++k) {  // the run on line k ends where it crosses k + 1/2
-      const LinePosition end =
-          k - first < crossings.listed
-              ? crossings.At(k - first, c)
-              : At(s0 + (k + 0.5f - t0) * along_per_across, sums.length);
+      const LinePosition end = k - first < crossings.listed
+                                   ? crossings.At(k - first, c)
+                                   : CrossingOf(s0, t0, along_per_across, k, sums.length);
       integral.AddRun(sums, sums.Line(k), start, end);
       start = end;
     }
